@@ -1,0 +1,85 @@
+"""Time quatedu's batch operations on N = 10⁶ quaternions against SciPy's Rotation.
+
+Prints one row per operation: the best of a few runs for quatedu, for SciPy (and for
+numpy-quaternion when it is installed), and the ratio SciPy / quatedu (> 1 means
+quatedu is faster). A benchmark, not a test: nothing here asserts.
+
+    python benchmarks/core.py [N]
+"""
+
+import sys
+import time
+import warnings
+
+import numpy as np
+from scipy.spatial.transform import Rotation, Slerp
+
+import quatedu as qe
+
+REPEATS = 5
+
+
+def best_time(function):
+    times = []
+    for _ in range(REPEATS):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def main(n):
+    rng = np.random.default_rng(0)
+    p = qe.normalize(rng.normal(size=(n, 4)))
+    q = qe.normalize(rng.normal(size=(n, 4)))
+    v = rng.normal(size=(n, 3))
+    angles = rng.uniform(-1.5, 1.5, size=(n, 3))
+    t = rng.uniform(0, 1, n)
+    R = qe.to_matrix(q)
+    rp = Rotation.from_quat(p, scalar_first=True)
+    rq = Rotation.from_quat(q, scalar_first=True)
+    # SciPy interpolates along a sequence of keys: n + 1 keys give n segments, one t each
+    keys = Slerp(np.arange(n + 1), Rotation.from_quat(np.vstack([p, q[:1]]), scalar_first=True))
+    times_in_segments = np.arange(n) + t
+
+    rows = [
+        ("multiply", lambda: qe.multiply(p, q), lambda: rp * rq),
+        ("rotate", lambda: qe.rotate(q, v), lambda: rq.apply(v)),
+        ("to_matrix", lambda: qe.to_matrix(q), lambda: rq.as_matrix()),
+        ("from_matrix", lambda: qe.from_matrix(R), lambda: Rotation.from_matrix(R)),
+        ("from_euler", lambda: qe.from_euler(angles, "xyz"), lambda: Rotation.from_euler("xyz", angles)),
+        ("to_euler", lambda: qe.to_euler(q, "xyz"), lambda: rq.as_euler("xyz")),
+        ("slerp", lambda: qe.slerp(p, q, t), lambda: keys(times_in_segments)),
+    ]
+    quaternion_rows = _numpy_quaternion_rows(p, q, v)
+
+    print(f"N = {n:,} quaternions; best of {REPEATS} runs; ratio = SciPy / quatedu (> 1: quatedu faster)")
+    header = f"{'operation':<12} {'quatedu':>10} {'SciPy':>10} {'ratio':>7}"
+    if quaternion_rows:
+        header += f" {'numpy-quaternion':>17}"
+    print(header)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # gimbal lock is irrelevant to a timing
+        for name, ours, theirs in rows:
+            ours_time, theirs_time = best_time(ours), best_time(theirs)
+            line = f"{name:<12} {ours_time * 1e3:8.1f}ms {theirs_time * 1e3:8.1f}ms {theirs_time / ours_time:6.2f}x"
+            if name in quaternion_rows:
+                line += f" {best_time(quaternion_rows[name]) * 1e3:15.1f}ms"
+            print(line)
+
+
+def _numpy_quaternion_rows(p, q, v):
+    try:
+        import quaternion  # numpy-quaternion, optional
+    except ImportError:
+        return {}
+    qp, qq = quaternion.from_float_array(p), quaternion.from_float_array(q)
+    return {
+        "multiply": lambda: qp * qq,
+        "rotate": lambda: quaternion.rotate_vectors(qq, v, axis=-1),
+        "to_matrix": lambda: quaternion.as_rotation_matrix(qq),
+    }
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]) if len(sys.argv) > 1 else 1_000_000)

@@ -1,0 +1,72 @@
+r"""quatedu: the quaternion mathematics behind the quatedu course, small enough to read.
+
+The conventions, stated once and kept everywhere
+-------------------------------------------------
+- **Hamilton quaternions**: :math:`i^2 = j^2 = k^2 = ijk = -1`, so :math:`ij = k`.
+- **Scalar first**: a quaternion is the array ``(w, x, y, z)`` for :math:`w + xi + yj + zk`.
+  Arrays of them have the components on the *last* axis; leading axes broadcast.
+- **Right-handed axes**, **active rotations** of **column vectors**: a rotation turns
+  the vector, :math:`v' = q v q^{-1} = R v`, and the matrix R multiplies a column.
+- **Composition**: ``multiply(q2, q1)`` means "first q1, then q2"; the right-hand
+  factor acts first, exactly as for matrices, :math:`R(q_2 q_1) = R(q_2) R(q_1)`.
+- **Radians** everywhere, degrees only where a name or flag says so (``degrees=True``).
+- Where other software differs: SciPy's ``Rotation`` stores quaternions *scalar last*
+  ``(x, y, z, w)`` unless given ``scalar_first=True``; Eigen's constructor takes
+  ``(w, x, y, z)`` but stores ``[x, y, z, w]``; the JPL convention (aerospace) is
+  scalar last with :math:`ij = -k`.
+
+Where things live
+-----------------
+``algebra`` (the product and friends), ``rotation`` (axis–angle, vectors, matrices),
+``euler`` (24 conventions, gimbal lock), ``interpolate`` (lerp, nlerp, slerp, squad),
+``quaternion`` (the ``Quaternion`` value class), ``arrays`` (how inputs are read).
+
+>>> import quatedu as qe
+>>> quarter_turn_z = qe.from_axis_angle([0, 0, 1], np.pi / 2)
+>>> np.round(qe.rotate(quarter_turn_z, [1, 0, 0]), 12) + 0.0
+array([0., 1., 0.])
+"""
+
+import numpy as np  # noqa: F401  (used by the docstring example)
+
+from .algebra import conjugate, dot, exp, inverse, log, multiply, norm, normalize, power, squared_norm
+from .euler import SEQUENCES, GimbalLockWarning, from_euler, is_proper_euler, to_euler
+from .interpolate import lerp, nlerp, slerp, slerp_by_powers, squad, squad_control_points
+from .quaternion import Quaternion
+from .rotation import from_axis_angle, from_matrix, rotate, to_axis_angle, to_matrix
+
+__version__ = "0.1.0"
+
+#: The identity rotation, (1, 0, 0, 0).
+IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+
+__all__ = [
+    "IDENTITY",
+    "SEQUENCES",
+    "GimbalLockWarning",
+    "Quaternion",
+    "conjugate",
+    "dot",
+    "exp",
+    "from_axis_angle",
+    "from_euler",
+    "from_matrix",
+    "inverse",
+    "is_proper_euler",
+    "lerp",
+    "log",
+    "multiply",
+    "nlerp",
+    "norm",
+    "normalize",
+    "power",
+    "rotate",
+    "slerp",
+    "slerp_by_powers",
+    "squad",
+    "squad_control_points",
+    "squared_norm",
+    "to_axis_angle",
+    "to_euler",
+    "to_matrix",
+]

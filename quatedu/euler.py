@@ -1,0 +1,178 @@
+r"""Euler angles in all 24 conventions, named as SciPy names them, and gimbal lock.
+
+A sequence is three axis letters. **Lowercase** (``'xyz'``) is *extrinsic*: turn about
+the fixed world axes, first x, then y, then z. **Uppercase** (``'XYZ'``) is *intrinsic*:
+turn about the body's moving axes. Consecutive axes differ, giving 12 sequences:
+six Tait–Bryan (three different axes, ``'xyz'``, …) and six proper Euler (first and
+last the same, ``'zxz'``, …). Twelve sequences × two kinds = 24 names, but only 12
+rotations: intrinsic ``ABC(a, b, c)`` equals extrinsic ``cba(c, b, a)``.
+
+As quaternions, with :math:`q_x(\alpha)` the turn about x:
+
+.. math:: \texttt{'xyz'}(\alpha, \beta, \gamma) = q_z(\gamma)\,q_y(\beta)\,q_x(\alpha),
+          \qquad \texttt{'XYZ'}(\alpha, \beta, \gamma) = q_x(\alpha)\,q_y(\beta)\,q_z(\gamma)
+
+(the right-hand factor acts first). Angles are radians unless ``degrees=True``.
+"""
+
+import itertools
+import warnings
+
+import numpy as np
+
+from .algebra import _quaternions, _require_nonzero, multiply
+from .arrays import as_components, cos, is_symbolic, sin
+
+AXES = "xyz"
+
+#: The 12 axis sequences, lowercase; each is a name twice (extrinsic and intrinsic).
+AXIS_SEQUENCES = tuple(
+    "".join(s) for s in itertools.product(AXES, repeat=3) if s[0] != s[1] and s[1] != s[2]
+)
+#: All 24 accepted names: extrinsic (lowercase) then intrinsic (uppercase).
+SEQUENCES = AXIS_SEQUENCES + tuple(s.upper() for s in AXIS_SEQUENCES)
+
+#: How close (radians) the middle angle may come to its singular value before
+#: ``to_euler`` reports gimbal lock. SciPy uses the same threshold.
+GIMBAL_LOCK_TOLERANCE = 1e-7
+
+
+class GimbalLockWarning(UserWarning):
+    """The middle Euler angle is at its singular value: the first and third axes line up.
+
+    Only their sum (or difference) is determined; ``to_euler`` then sets the third
+    angle to 0 and returns angles that still reproduce the rotation.
+    """
+
+
+def parse_sequence(seq):
+    """Check an Euler sequence name; return ``(axes, extrinsic)`` with axes as 0, 1, 2.
+
+    >>> parse_sequence("ZYX")
+    ((2, 1, 0), False)
+    """
+    if not isinstance(seq, str) or seq not in SEQUENCES:
+        raise ValueError(
+            f"unknown Euler sequence {seq!r}: give three axes from x, y, z, all lowercase "
+            "(extrinsic, fixed axes) or all uppercase (intrinsic, moving axes), with no "
+            f"axis twice in a row. Accepted: {', '.join(SEQUENCES)}"
+        )
+    return tuple(AXES.index(a) for a in seq.lower()), seq.islower()
+
+
+def is_proper_euler(seq):
+    """True for a proper Euler sequence (first axis = last axis, e.g. ``'zxz'``)."""
+    axes, _ = parse_sequence(seq)
+    return axes[0] == axes[2]
+
+
+def _axis_turn(axis, angle, symbolic):
+    """The quaternion of a turn by ``angle`` about coordinate axis 0, 1 or 2."""
+    half = angle / 2
+    q = np.zeros(np.shape(angle) + (4,), dtype=object if symbolic else float)
+    q[..., 0] = cos(half)
+    q[..., axis + 1] = sin(half)
+    return q
+
+
+def from_euler(angles, seq, degrees=False):
+    r"""The unit quaternion of three Euler angles in the convention ``seq``.
+
+    The three axis turns are composed with Hamilton products, later turns on the
+    left for extrinsic sequences and on the right for intrinsic ones (see the module
+    docstring). ``angles`` has shape (..., 3); symbols are welcome.
+
+    >>> np.round(from_euler([0, 0, 90], "xyz", degrees=True), 4)   # yaw 90°
+    array([0.7071, 0.    , 0.    , 0.7071])
+    >>> bool(np.allclose(from_euler([0.1, 0.2, 0.3], "XYZ"),
+    ...                  from_euler([0.3, 0.2, 0.1], "zyx")))      # 24 names, 12 rotations
+    True
+    """
+    axes, extrinsic = parse_sequence(seq)
+    symbolic = is_symbolic(angles)
+    angles = as_components(angles, 3, "angles", symbolic)
+    if degrees:
+        angles = np.deg2rad(angles) if not symbolic else angles * _sympy_pi() / 180
+    turns = [_axis_turn(axis, angles[..., n], symbolic) for n, axis in enumerate(axes)]
+    first, second, third = turns
+    if extrinsic:
+        return multiply(third, multiply(second, first))
+    return multiply(multiply(first, second), third)
+
+
+def _sympy_pi():
+    import sympy
+
+    return sympy.pi
+
+
+def to_euler(q, seq, degrees=False):
+    r"""The Euler angles of q in the convention ``seq``, as SciPy returns them.
+
+    Bernardes and Viollet's direct method (2022): permute q's components so that the
+    sequence looks like a proper Euler one, then
+
+    .. math:: \beta = 2\operatorname{atan2}\bigl(\sqrt{c^2+d^2}, \sqrt{a^2+b^2}\bigr),
+              \quad \theta_\pm = \operatorname{atan2}(b, a) \pm \operatorname{atan2}(d, c)
+
+    Ranges: first and third angles in :math:`[-\pi, \pi)`, the middle in
+    :math:`[-\pi/2, \pi/2]` (Tait–Bryan) or :math:`[0, \pi]` (proper Euler).
+
+    **Gimbal lock.** When the middle angle is within ``GIMBAL_LOCK_TOLERANCE`` of
+    :math:`\pm\pi/2` (Tait–Bryan) or of 0 or π (proper Euler), the first and third axes
+    coincide and only a sum or difference of their angles is defined. A
+    ``GimbalLockWarning`` is issued, the third angle is set to 0, and the first takes
+    the whole turn, so the angles still reproduce the rotation (as SciPy does).
+
+    >>> np.round(to_euler(from_euler([10, 20, 30], "zyx", degrees=True), "zyx",
+    ...                   degrees=True), 9)
+    array([10., 20., 30.])
+    """
+    axes, extrinsic = parse_sequence(seq)
+    (q,) = _quaternions((q, "q"), symbolic=False)
+    w = q[..., 0]
+    _require_nonzero(np.sum(q * q, axis=-1), q, "convert to Euler angles")
+    if not extrinsic:
+        axes = axes[::-1]  # intrinsic ABC(a, b, c) is extrinsic cba(c, b, a)
+    i, j, k = axes
+    proper = i == k
+    if proper:
+        k = 3 - i - j  # the axis that the sequence does not name
+    sign = (i - j) * (j - k) * (k - i) // 2  # +1 for a cyclic order x->y->z, else -1
+    qi, qj, qk = q[..., i + 1], q[..., j + 1], sign * q[..., k + 1]
+    if proper:
+        a, b, c, d = w, qi, qj, qk
+    else:
+        a, b, c, d = w - qj, qi + qk, qj + w, qk - qi
+    middle = 2 * np.arctan2(np.hypot(c, d), np.hypot(a, b))
+    half_sum, half_difference = np.arctan2(b, a), np.arctan2(d, c)
+    first, third = half_sum - half_difference, half_sum + half_difference
+
+    at_zero = np.abs(middle) <= GIMBAL_LOCK_TOLERANCE
+    at_pi = np.abs(middle - np.pi) <= GIMBAL_LOCK_TOLERANCE
+    locked = at_zero | at_pi
+    if np.any(locked):
+        warnings.warn(
+            f"gimbal lock in {seq!r}: the first and third axes line up, so only the sum "
+            "or difference of their angles is defined; the third angle is set to 0",
+            GimbalLockWarning,
+            stacklevel=2,
+        )
+        # Give the whole turn to the user's first angle, which is the extrinsic first
+        # angle here, or the extrinsic third one for an intrinsic sequence.
+        if extrinsic:
+            first = np.where(at_zero, 2 * half_sum, np.where(at_pi, -2 * half_difference, first))
+            third = np.where(locked, 0.0, third)
+        else:
+            third = np.where(at_zero, 2 * half_sum, np.where(at_pi, 2 * half_difference, third))
+            first = np.where(locked, 0.0, first)
+    if not proper:
+        third = sign * third
+        middle = middle - np.pi / 2
+    angles = np.stack([first, middle, third], axis=-1)
+    angles = (angles + np.pi) % (2 * np.pi) - np.pi
+    if proper:
+        angles[..., 1] = middle  # in [0, pi]: keep pi as pi
+    if not extrinsic:
+        angles = angles[..., ::-1]
+    return np.rad2deg(angles) if degrees else angles

@@ -1,0 +1,216 @@
+"""A thin value class, ``Quaternion``, for readable notebook code.
+
+It holds one quaternion ``(w, x, y, z)`` and delegates every formula to the functions
+of ``quatedu.algebra``, ``quatedu.rotation`` and ``quatedu.euler``; it has no copy
+of its own. Components may be numbers or sympy expressions.
+"""
+
+import numbers
+
+import numpy as np
+
+from . import algebra, euler, rotation
+from .arrays import is_symbolic
+
+
+class Quaternion:
+    """One quaternion :math:`w + x i + y j + z k`, scalar first.
+
+    ``p * q`` is the Hamilton product (``q`` acts first when both are rotations),
+    ``p / q`` is :math:`p q^{-1}`, and a real number mixes in as a scalar quaternion.
+
+    >>> i, j = Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0)
+    >>> i * j
+    Quaternion(0.0, 0.0, 0.0, 1.0)
+    >>> print(Quaternion(1, 2, 3, 4) * Quaternion(5, 6, 7, 8))
+    -60 + 12i + 30j + 24k
+    """
+
+    __slots__ = ("components",)
+    __array_priority__ = 1000  # so that ndarray * Quaternion defers to us
+
+    def __init__(self, w=0, x=0, y=0, z=0):
+        components = np.array([w, x, y, z], dtype=object if is_symbolic(w, x, y, z) else float)
+        if components.dtype != object and not np.all(np.isfinite(components)):
+            raise ValueError(f"a Quaternion needs finite components; got {(w, x, y, z)}")
+        self.components = components
+
+    @classmethod
+    def from_array(cls, q):
+        """The Quaternion of an array ``(w, x, y, z)`` of shape (4,)."""
+        q = np.asarray(q)
+        if q.shape != (4,):
+            raise ValueError(f"a Quaternion holds one (w, x, y, z); got shape {q.shape}")
+        return cls(*q)
+
+    @classmethod
+    def from_axis_angle(cls, axis, angle):
+        """The rotation by ``angle`` (radians) about ``axis``; see ``quatedu.from_axis_angle``."""
+        return cls.from_array(rotation.from_axis_angle(axis, angle))
+
+    @classmethod
+    def from_matrix(cls, R):
+        """The rotation with 3×3 matrix R (w ≥ 0); see ``quatedu.from_matrix``."""
+        return cls.from_array(rotation.from_matrix(R))
+
+    @classmethod
+    def from_euler(cls, angles, seq, degrees=False):
+        """The rotation with these Euler angles; see ``quatedu.from_euler``."""
+        return cls.from_array(euler.from_euler(angles, seq, degrees))
+
+    # the components by name
+    w = property(lambda self: self.components[0])
+    x = property(lambda self: self.components[1])
+    y = property(lambda self: self.components[2])
+    z = property(lambda self: self.components[3])
+
+    @property
+    def scalar(self):
+        """The scalar part w."""
+        return self.components[0]
+
+    @property
+    def vector(self):
+        """The vector part (x, y, z)."""
+        return self.components[1:]
+
+    def __array__(self, dtype=None, copy=None):
+        return self.components if dtype is None else self.components.astype(dtype)
+
+    @staticmethod
+    def _coerce(other):
+        if isinstance(other, Quaternion):
+            return other
+        if isinstance(other, numbers.Real) or is_symbolic(other) and np.ndim(other) == 0:
+            return Quaternion(other)
+        return NotImplemented
+
+    def __add__(self, other):
+        other = self._coerce(other)
+        if other is NotImplemented:
+            return other
+        return Quaternion.from_array(self.components + other.components)
+
+    __radd__ = __add__
+
+    def __sub__(self, other):
+        other = self._coerce(other)
+        if other is NotImplemented:
+            return other
+        return Quaternion.from_array(self.components - other.components)
+
+    def __rsub__(self, other):
+        other = self._coerce(other)
+        if other is NotImplemented:
+            return other
+        return other - self
+
+    def __neg__(self):
+        return Quaternion.from_array(-self.components)
+
+    def __mul__(self, other):
+        other = self._coerce(other)
+        if other is NotImplemented:
+            return other
+        return Quaternion.from_array(algebra.multiply(self.components, other.components))
+
+    def __rmul__(self, other):
+        other = self._coerce(other)
+        if other is NotImplemented:
+            return other
+        return other * self
+
+    def __truediv__(self, other):
+        other = self._coerce(other)
+        if other is NotImplemented:
+            return other
+        return self * other.inverse()
+
+    def __rtruediv__(self, other):
+        other = self._coerce(other)
+        if other is NotImplemented:
+            return other
+        return other * self.inverse()
+
+    def __eq__(self, other):
+        other = self._coerce(other)
+        if other is NotImplemented:
+            return other
+        return all(a == b for a, b in zip(self.components, other.components))
+
+    __hash__ = None  # mutable array inside, and == is by value
+
+    def conjugate(self):
+        """The conjugate w − xi − yj − zk."""
+        return Quaternion.from_array(algebra.conjugate(self.components))
+
+    def norm(self):
+        """The length √(w² + x² + y² + z²)."""
+        return algebra.norm(self.components)
+
+    def inverse(self):
+        """The inverse q*/|q|² (ValueError for zero)."""
+        return Quaternion.from_array(algebra.inverse(self.components))
+
+    def normalized(self):
+        """The unit quaternion q/|q| (ValueError for zero)."""
+        return Quaternion.from_array(algebra.normalize(self.components))
+
+    def rotate(self, v):
+        """The vector(s) v turned by this quaternion: the vector part of q v q⁻¹."""
+        return rotation.rotate(self.components, v)
+
+    def to_matrix(self):
+        """The 3×3 rotation matrix acting on column vectors."""
+        return rotation.to_matrix(self.components)
+
+    def to_axis_angle(self):
+        """``(axis, angle)`` with the angle in [0, π]."""
+        return rotation.to_axis_angle(self.components)
+
+    def to_euler(self, seq, degrees=False):
+        """The Euler angles in the convention ``seq``."""
+        return euler.to_euler(self.components, seq, degrees)
+
+    def isclose(self, other, atol=1e-12, as_rotation=False):
+        """Numerically equal; with ``as_rotation=True``, q and −q count as equal."""
+        other = self._coerce(other)
+        a, b = np.asarray(self.components, float), np.asarray(other.components, float)
+        close = np.allclose(a, b, atol=atol)
+        return bool(close or as_rotation and np.allclose(a, -b, atol=atol))
+
+    def __repr__(self):
+        return "Quaternion({}, {}, {}, {})".format(*(repr(_plain(c)) for c in self.components))
+
+    def __str__(self):
+        return _written(self.components, str)
+
+    def _repr_latex_(self):
+        import sympy
+
+        return "$" + _written(self.components, sympy.latex) + "$"
+
+
+def _plain(c):
+    return float(c) if isinstance(c, (float, np.floating)) else c
+
+
+def _written(components, show):
+    """The quaternion written as w + xi + yj + zk, dropping zero terms."""
+    terms = []
+    for value, unit in zip(components, ("", "i", "j", "k")):
+        if not is_symbolic(value):
+            value = float(value)
+            if value == 0:
+                continue
+            value = int(value) if value.is_integer() else value
+        text = show(value)
+        if is_symbolic(value) and len(value.args) > 1 and unit:
+            text = f"({text})"
+        terms.append(text + unit)
+    if not terms:
+        return "0"
+    written = terms[0]
+    for term in terms[1:]:
+        written += f" - {term[1:]}" if term.startswith("-") else f" + {term}"
+    return written

@@ -1,0 +1,67 @@
+"""The Quaternion value class: operators delegate to the functions, nothing of its own."""
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import quatedu as qe
+from quatedu import Quaternion
+
+
+def test_operators_are_the_hamilton_algebra():
+    p, q = Quaternion(1, 2, 3, 4), Quaternion(5, 6, 7, 8)
+    assert p * q == Quaternion(-60, 12, 30, 24)
+    assert p + q == Quaternion(6, 8, 10, 12)
+    assert q - p == Quaternion(4, 4, 4, 4)
+    assert -p == Quaternion(-1, -2, -3, -4)
+    assert 2 * p == p * 2 == Quaternion(2, 4, 6, 8)
+    assert 1 + p == Quaternion(2, 2, 3, 4)
+    assert (p / q * q).isclose(p)
+    assert (1 / p).isclose(p.inverse())
+
+
+def test_methods_delegate_to_the_functions():
+    q = Quaternion(1, 2, 3, 4)
+    assert np.array_equal(np.asarray(q.conjugate()), qe.conjugate([1, 2, 3, 4]))
+    assert q.norm() == qe.norm([1, 2, 3, 4])
+    assert np.allclose(np.asarray(q.normalized()), qe.normalize([1, 2, 3, 4]))
+    assert np.allclose(q.rotate([1, 0, 0]), qe.rotate([1, 2, 3, 4], [1, 0, 0]))
+    assert np.allclose(q.to_matrix(), qe.to_matrix([1, 2, 3, 4]))
+
+
+def test_constructors():
+    q = Quaternion.from_axis_angle([0, 0, 1], np.pi / 2)
+    assert np.allclose(q.rotate([1, 0, 0]), [0, 1, 0])
+    assert Quaternion.from_matrix(q.to_matrix()).isclose(q, as_rotation=True)
+    assert Quaternion.from_euler([0, 0, 90], "xyz", degrees=True).isclose(q)
+    assert np.allclose(q.to_euler("xyz"), [0, 0, np.pi / 2])
+
+
+def test_repr_and_str_read_like_the_page():
+    assert str(Quaternion(1, 2, 3, 4)) == "1 + 2i + 3j + 4k"
+    assert str(Quaternion(0, -1, 0, 0.5)) == "-1i + 0.5k"
+    assert str(Quaternion()) == "0"
+    assert repr(Quaternion(1, 0, 0, 0)) == "Quaternion(1.0, 0.0, 0.0, 0.0)"
+
+
+def test_latex_and_symbols():
+    w, x = sp.symbols("w x", real=True)
+    q = Quaternion(w, x, 0, 0)
+    assert q._repr_latex_() == "$w + xi$"
+    product = q * q.conjugate()
+    assert sp.expand(product.w - (w**2 + x**2)) == 0
+
+
+def test_isclose_as_rotation_accepts_minus_q():
+    q = Quaternion.from_axis_angle([1, 1, 0], 0.5)
+    assert not q.isclose(-q)
+    assert q.isclose(-q, as_rotation=True)
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="zero quaternion"):
+        Quaternion().inverse()
+    with pytest.raises(ValueError, match="finite"):
+        Quaternion(np.nan, 0, 0, 0)
+    with pytest.raises(ValueError, match="shape"):
+        Quaternion.from_array([1, 2, 3])
