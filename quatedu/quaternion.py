@@ -6,6 +6,7 @@ of its own. Components may be numbers or sympy expressions.
 """
 
 import numbers
+import re
 
 import numpy as np
 
@@ -42,6 +43,31 @@ class Quaternion:
         if q.shape != (4,):
             raise ValueError(f"a Quaternion holds one (w, x, y, z); got shape {q.shape}")
         return cls(*q)
+
+    @classmethod
+    def parse(cls, text):
+        """Read a quaternion written as on the page, such as ``"1 + 2i - 3j + 0.5k"`` or ``"-k"``.
+
+        >>> print(Quaternion.parse("2 - j + 0.5k"))
+        2 - j + 0.5k
+        """
+        if re.search(r"[\d.]\s+[\d.]", text):
+            raise ValueError(f"could not read {text!r}: two numbers with no sign between them")
+        compact = text.replace(" ", "").replace("*", "")
+        terms = re.findall(r"([+-]?)(\d*\.?\d*(?:e[+-]?\d+)?)([ijk]?)", compact)
+        components = dict.fromkeys("1ijk", 0.0)
+        consumed = ""
+        for sign, number, unit in terms:
+            if not (number or unit):
+                continue
+            consumed += sign + number + unit
+            value = float(number) if number else 1.0
+            components[unit or "1"] += -value if sign == "-" else value
+        if not compact or consumed != compact:
+            raise ValueError(
+                f"could not read {text!r} as a quaternion: write it like 1 + 2i - 3j + 0.5k"
+            )
+        return cls(*components.values())
 
     @classmethod
     def from_axis_angle(cls, axis, angle):
@@ -205,6 +231,8 @@ def _written(components, show):
                 continue
             value = int(value) if value.is_integer() else value
         text = show(value)
+        if unit and text in ("1", "-1"):
+            text = text[:-1]  # write i, not 1i
         if is_symbolic(value) and len(value.args) > 1 and unit:
             text = f"({text})"
         terms.append(text + unit)

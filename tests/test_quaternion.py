@@ -39,7 +39,8 @@ def test_constructors():
 
 def test_repr_and_str_read_like_the_page():
     assert str(Quaternion(1, 2, 3, 4)) == "1 + 2i + 3j + 4k"
-    assert str(Quaternion(0, -1, 0, 0.5)) == "-1i + 0.5k"
+    assert str(Quaternion(0, -1, 0, 0.5)) == "-i + 0.5k"
+    assert str(Quaternion.parse("1 - j")) == "1 - j"
     assert str(Quaternion()) == "0"
     assert repr(Quaternion(1, 0, 0, 0)) == "Quaternion(1.0, 0.0, 0.0, 0.0)"
 

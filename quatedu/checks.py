@@ -1,0 +1,209 @@
+"""Exercise checkers for the chapters.
+
+Every checker takes the learner's answer and returns True (right), False (wrong) or
+None (not tried yet: the answer is still ``...``), printing one line. It is quiet when
+untried, names the specific mistake when it recognises one, and, where the exercise is
+about a rotation, accepts q or −q alike.
+"""
+
+import numpy as np
+
+from . import algebra, rotation
+
+TOLERANCE = 1e-6
+
+
+def _say(right, message):
+    print(("✅ " if right else "❌ ") + message)
+    return right
+
+
+def _as_array(answer, shape):
+    try:
+        array = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    return array if array.shape == shape else None
+
+
+def _close(a, b, as_rotation):
+    if np.allclose(a, b, atol=TOLERANCE):
+        return True
+    return as_rotation and np.allclose(a, -np.asarray(b), atol=TOLERANCE)
+
+
+def _check(answer, expected, mistakes=(), as_rotation=False, what="your answer"):
+    """Compare an answer with ``expected``; ``mistakes`` pairs a wrong value with its message."""
+    if answer is Ellipsis:
+        return None
+    expected = np.asarray(expected, dtype=float)
+    array = _as_array(answer, expected.shape)
+    if array is None:
+        shape = "a number" if expected.shape == () else f"an array of shape {expected.shape}"
+        return _say(False, f"{what} should be {shape}; got {answer!r}")
+    if _close(array, expected, as_rotation):
+        note = " (−q is the same rotation as q)" if as_rotation and not np.allclose(array, expected, atol=TOLERANCE) else ""
+        return _say(True, f"right{note}.")
+    for wrong, message in mistakes:
+        if _close(array, wrong, as_rotation):
+            return _say(False, message)
+    return _say(False, f"not quite: {what} {np.round(array, 4).tolist()} is not the answer. Try again.")
+
+
+def _turn(axis, degrees):
+    return rotation.from_axis_angle(axis, np.deg2rad(degrees))
+
+
+X, Y, Z = np.eye(3)
+
+# --- chapter 0: conventions -------------------------------------------------------------
+
+
+def scalar_first(answer):
+    """SciPy's (x, y, z, w) = (0, 0, sin 22.5°, cos 22.5°) written in quatedu's (w, x, y, z)."""
+    ours = _turn(Z, 45)
+    scipy_order = np.roll(ours, -1)
+    return _check(answer, ours, [(scipy_order, "that is still SciPy's scalar-last order (x, y, z, w): move w to the front.")], as_rotation=True)
+
+
+def first_x_then_z(answer):
+    """One quaternion for: first a quarter turn about x, then a quarter turn about z."""
+    qx, qz = _turn(X, 90), _turn(Z, 90)
+    return _check(
+        answer,
+        algebra.multiply(qz, qx),
+        [(algebra.multiply(qx, qz), "that is multiply(qx, qz), which applies qz first: the right-hand factor acts first.")],
+        as_rotation=True,
+    )
+
+
+def thirty_degrees_about_y(answer):
+    """The quaternion of a 30° turn about y, through the radian API."""
+    return _check(
+        answer,
+        _turn(Y, 30),
+        [(rotation.from_axis_angle(Y, 30.0), "you passed 30 as radians: quatedu takes radians, so use np.deg2rad(30) or np.pi / 6.")],
+        as_rotation=True,
+    )
+
+
+# --- chapter 1: complex numbers ---------------------------------------------------------
+
+
+def turn_by_sixty(answer):
+    """The complex number that turns the plane by +60°."""
+    if answer is Ellipsis:
+        return None
+    try:
+        value = complex(answer)
+    except (TypeError, ValueError):
+        return _say(False, f"give one complex number, such as 0.5 + 0.5j; got {answer!r}")
+    expected = np.exp(1j * np.pi / 3)
+    if abs(value - expected) < TOLERANCE:
+        return _say(True, "right: e^{iπ/3} = 1/2 + (√3/2) i.")
+    if abs(value - np.conj(expected)) < TOLERANCE:
+        return _say(False, "that turns by −60° (it is the conjugate): the imaginary part should be positive.")
+    if abs(value - np.exp(60j)) < TOLERANCE:
+        return _say(False, "you used 60 as radians: e^{iθ} needs θ in radians, π/3 here.")
+    if abs(abs(value) - 1) > TOLERANCE:
+        return _say(False, f"|z| = {abs(value):.4g}: a pure turn has |z| = 1, anything else also scales.")
+    return _say(False, f"{value:.4g} turns by {np.rad2deg(np.angle(value)):.4g}°, not 60°.")
+
+
+def composed_angle(answer):
+    """The angle in degrees of e^{i·40°} e^{i·50°}."""
+    return _check(answer, 90.0, [(2000.0, "the angles add, they do not multiply: e^{ia} e^{ib} = e^{i(a+b)}.")], what="the angle")
+
+
+def rotation_matrix_30(answer):
+    """The 2×2 matrix of the turn by 30°, acting on column vectors."""
+    c, s = np.cos(np.pi / 6), np.sin(np.pi / 6)
+    matrix = np.array([[c, -s], [s, c]])
+    return _check(answer, matrix, [(matrix.T, "that is the transpose, the turn by −30°: the sine below the diagonal is positive.")], what="the matrix")
+
+
+# --- chapter 2: Hamilton's algebra ------------------------------------------------------
+
+
+def product_by_hand(answer):
+    """(1 + 2i + 3j + 4k)(5 + 6i + 7j + 8k) as (w, x, y, z)."""
+    p, q = [1, 2, 3, 4], [5, 6, 7, 8]
+    dot_only = [1 * 5 - 2 * 6 - 3 * 7 - 4 * 8, *(1 * np.array(q[1:]) + 5 * np.array(p[1:]))]
+    return _check(
+        answer,
+        algebra.multiply(p, q),
+        [
+            (algebra.multiply(q, p), "that is q p: the order matters, and the cross product changes sign."),
+            (dot_only, "you left out the cross product V1 × V2."),
+        ],
+        what="the product",
+    )
+
+
+def inverse_of_one_plus_i_j_k(answer):
+    """The inverse of 1 + i + j + k as (w, x, y, z)."""
+    q = np.ones(4)
+    conj = algebra.conjugate(q)
+    return _check(
+        answer,
+        algebra.inverse(q),
+        [
+            (conj, "that is the conjugate: it is the inverse only for a unit quaternion; divide by |q|² = 4."),
+            (conj / 2, "you divided by |q| = 2; the inverse is q* / |q|², so divide by 4."),
+        ],
+        what="the inverse",
+    )
+
+
+def norm_of_1234(answer):
+    """The norm (length) of 1 + 2i + 3j + 4k."""
+    return _check(
+        answer,
+        np.sqrt(30),
+        [(30.0, "30 is the squared norm w² + x² + y² + z²; the norm is its square root.")],
+        what="the norm",
+    )
+
+
+# --- chapter 3: rotating vectors --------------------------------------------------------
+
+
+def quarter_turn_about_y(answer):
+    """The unit quaternion of a 90° turn about y."""
+    return _check(
+        answer,
+        _turn(Y, 90),
+        [([0.0, 0.0, 1.0, 0.0], "you used θ instead of θ/2: (cos 90°, 0, sin 90°, 0) turns by 180°.")],
+        as_rotation=True,
+    )
+
+
+def x_turned_by_third_turn(answer):
+    """(1, 0, 0) turned by q = (1/2, 1/2, 1/2, 1/2)."""
+    return _check(
+        answer,
+        [0.0, 1.0, 0.0],
+        [([0.0, 0.0, 1.0], "that turns the other way: you computed q* v q, the inverse rotation, instead of q v q*.")],
+        what="the vector",
+    )
+
+
+def length_is_kept(answer):
+    """(3, 0, 0) turned by a quarter turn about z."""
+    return _check(
+        answer,
+        [0.0, 3.0, 0.0],
+        [([0.0, 1.0, 0.0], "the length was lost: the vector was normalised before turning (the source tutorial's bug).")],
+        what="the vector",
+    )
+
+
+def first_x_then_z_matrix(answer):
+    """The 3×3 matrix of: first 90° about x, then 90° about z."""
+    Rx, Rz = rotation.to_matrix(_turn(X, 90)), rotation.to_matrix(_turn(Z, 90))
+    return _check(
+        answer,
+        Rz @ Rx,
+        [(Rx @ Rz, "that is Rx Rz, which applies Rz first: as with quaternions, the right-hand factor acts first.")],
+        what="the matrix",
+    )

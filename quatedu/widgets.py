@@ -1,0 +1,105 @@
+"""The interactive demos of the chapters: ipywidgets controls wired to ``plotting``.
+
+Each demo is a ``Demo``: a plain drawing function and the controls that drive it. The
+widget calls the function on every change; ``sample_calls`` lists calls with each
+control at its default and its extremes, which the tests and benchmarks/widgets.py
+make headlessly.
+
+>>> sorted(DEMOS)[:2]
+['complex_rotation', 'product']
+"""
+
+from dataclasses import dataclass
+from typing import Callable
+
+from . import plotting
+
+
+@dataclass(frozen=True)
+class Demo:
+    """A drawing function and a factory for the ipywidgets controls that drive it."""
+
+    draw: Callable
+    controls: Callable[[], dict]
+
+    def widget(self):
+        """The live demo: controls above, the figure below, redrawn on every change."""
+        import ipywidgets
+
+        def show(**values):
+            self.draw(**values)  # the inline backend shows the new figure; return nothing
+
+        return ipywidgets.interactive(show, **self.controls())
+
+    def sample_calls(self):
+        """Keyword arguments for draw: all defaults, then each control at its extremes."""
+        controls = self.controls()
+        defaults = {name: control.value for name, control in controls.items()}
+        calls = [defaults]
+        for name, control in controls.items():
+            for value in _extremes(control):
+                calls.append({**defaults, name: value})
+        return calls
+
+
+def _extremes(control):
+    if hasattr(control, "min") and hasattr(control, "max"):
+        return [control.min, control.max]
+    if hasattr(control, "options"):
+        options = list(control.options)
+        return [o[1] if isinstance(o, tuple) else o for o in (options[0], options[-1])]
+    return []
+
+
+def _slider(value, low, high, step, description):
+    import ipywidgets
+
+    return ipywidgets.FloatSlider(
+        value=value, min=low, max=high, step=step, description=description, continuous_update=True
+    )
+
+
+def _complex_rotation_controls():
+    import numpy as np
+
+    return {"angle": _slider(np.pi / 6, -np.pi, np.pi, np.pi / 36, "θ (rad)")}
+
+
+def _product_controls():
+    import ipywidgets
+
+    return {
+        "p_text": ipywidgets.Text(value="i", description="p =", continuous_update=False),
+        "q_text": ipywidgets.Text(value="j", description="q =", continuous_update=False),
+    }
+
+
+def _rotation_controls():
+    return {
+        "axis_x": _slider(1.0, -1.0, 1.0, 0.1, "axis x"),
+        "axis_y": _slider(1.0, -1.0, 1.0, 0.1, "axis y"),
+        "axis_z": _slider(1.0, -1.0, 1.0, 0.1, "axis z"),
+        "angle_degrees": _slider(120.0, -360.0, 360.0, 5.0, "angle (°)"),
+    }
+
+
+DEMOS = {
+    "complex_rotation": Demo(plotting.draw_complex_rotation, _complex_rotation_controls),
+    "product": Demo(plotting.draw_product, _product_controls),
+    "rotation": Demo(plotting.draw_rotation, _rotation_controls),
+}
+
+
+def complex_rotation():
+    """Chapter 1: an angle slider turning the letter F by e^{iθ}."""
+    return DEMOS["complex_rotation"].widget()
+
+
+def product():
+    """Chapter 2: type two quaternions, see p q, q p, and the cell of Hamilton's table."""
+    return DEMOS["product"].widget()
+
+
+def rotation():
+    """Chapter 3: axis and angle sliders turning the aircraft, by q and by −q."""
+    return DEMOS["rotation"].widget()

@@ -1,0 +1,63 @@
+"""Each checker accepts the right answer (and −q for rotations), names the common mistake,
+and is quiet when the exercise has not been tried."""
+
+import numpy as np
+import pytest
+
+import quatedu as qe
+from quatedu import checks
+
+D = np.deg2rad
+QX, QZ = qe.from_axis_angle([1, 0, 0], D(90)), qe.from_axis_angle([0, 0, 1], D(90))
+Q45Z = qe.from_axis_angle([0, 0, 1], D(45))
+RX, RZ = qe.to_matrix(QX), qe.to_matrix(QZ)
+C30, S30 = np.cos(D(30)), np.sin(D(30))
+
+# checker, right answer, is it about a rotation, a common mistake, words its message must hold
+CASES = [
+    (checks.scalar_first, Q45Z, True, np.roll(Q45Z, -1), "scalar-last"),
+    (checks.first_x_then_z, qe.multiply(QZ, QX), True, qe.multiply(QX, QZ), "applies qz first"),
+    (checks.thirty_degrees_about_y, qe.from_axis_angle([0, 1, 0], D(30)), True, qe.from_axis_angle([0, 1, 0], 30), "as radians"),
+    (checks.turn_by_sixty, np.exp(1j * np.pi / 3), False, np.exp(-1j * np.pi / 3), "−60°"),
+    (checks.composed_angle, 90, False, 2000, "add"),
+    (checks.rotation_matrix_30, [[C30, -S30], [S30, C30]], False, [[C30, S30], [-S30, C30]], "transpose"),
+    (checks.product_by_hand, [-60, 12, 30, 24], False, [-60, 20, 14, 32], "q p"),
+    (checks.inverse_of_one_plus_i_j_k, [0.25, -0.25, -0.25, -0.25], False, [1, -1, -1, -1], "conjugate"),
+    (checks.norm_of_1234, np.sqrt(30), False, 30, "squared norm"),
+    (checks.quarter_turn_about_y, qe.from_axis_angle([0, 1, 0], D(90)), True, [0, 0, 1, 0], "θ/2"),
+    (checks.x_turned_by_third_turn, [0, 1, 0], False, [0, 0, 1], "other way"),
+    (checks.length_is_kept, [0, 3, 0], False, [0, 1, 0], "normalised"),
+    (checks.first_x_then_z_matrix, RZ @ RX, False, RX @ RZ, "applies Rz first"),
+]
+IDS = [case[0].__name__ for case in CASES]
+
+
+@pytest.mark.parametrize("checker, right, about_rotation, wrong, words", CASES, ids=IDS)
+def test_checker_accepts_the_right_answer(checker, right, about_rotation, wrong, words, capsys):
+    assert checker(right) is True
+    assert "✅" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("checker, right, about_rotation, wrong, words", CASES, ids=IDS)
+def test_rotation_checkers_accept_minus_q(checker, right, about_rotation, wrong, words):
+    if about_rotation:
+        assert checker(-np.asarray(right)) is True
+
+
+@pytest.mark.parametrize("checker, right, about_rotation, wrong, words", CASES, ids=IDS)
+def test_checker_names_the_common_mistake(checker, right, about_rotation, wrong, words, capsys):
+    assert checker(wrong) is False
+    out = capsys.readouterr().out
+    assert "❌" in out and words in out
+
+
+@pytest.mark.parametrize("checker, right, about_rotation, wrong, words", CASES, ids=IDS)
+def test_checker_is_quiet_when_untried(checker, right, about_rotation, wrong, words, capsys):
+    assert checker(...) is None
+    assert capsys.readouterr().out == ""
+
+
+@pytest.mark.parametrize("checker, right, about_rotation, wrong, words", CASES, ids=IDS)
+def test_checker_rejects_nonsense_without_crashing(checker, right, about_rotation, wrong, words, capsys):
+    assert checker("not a number") is False
+    assert "❌" in capsys.readouterr().out

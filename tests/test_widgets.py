@@ -1,0 +1,52 @@
+"""Every demo's drawing function draws, headlessly, at its defaults and at the extremes."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import pytest  # noqa: E402
+
+from quatedu import plotting, widgets  # noqa: E402
+
+
+@pytest.fixture(autouse=True)
+def close_figures():
+    yield
+    plt.close("all")
+
+
+@pytest.mark.parametrize("name", sorted(widgets.DEMOS))
+def test_demo_draws_at_defaults_and_extremes(name):
+    demo = widgets.DEMOS[name]
+    for values in demo.sample_calls():
+        figure = demo.draw(**values)
+        assert figure.axes and any(ax.has_data() or ax.texts or ax.tables for ax in figure.axes)
+        plt.close(figure)
+
+
+@pytest.mark.parametrize("name", sorted(widgets.DEMOS))
+def test_demo_builds_a_widget_with_its_controls(name):
+    widget = getattr(widgets, name)()
+    assert len(widget.children) == len(widgets.DEMOS[name].controls()) + 1  # controls + output
+
+
+def test_the_figure_changes_with_the_slider():
+    first = plotting.draw_complex_rotation(0.0)
+    second = plotting.draw_complex_rotation(1.0)
+    first.canvas.draw()
+    second.canvas.draw()
+    assert first.canvas.buffer_rgba().tobytes() != second.canvas.buffer_rgba().tobytes()
+
+
+def test_product_highlights_the_table_cell_and_reports_typos():
+    figure = plotting.draw_product("i", "j")
+    table = figure.axes[0].tables[0]
+    assert table[2, 2].get_facecolor()[:3] != (1.0, 1.0, 1.0)  # row i (2nd data row), column j
+    assert "k" in table[2, 2].get_text().get_text()
+    figure = plotting.draw_product("i", "jx")
+    assert any("could not read" in t.get_text() for t in figure.axes[1].texts)
+
+
+def test_rotation_with_a_zero_axis_still_draws():
+    assert plotting.draw_rotation(0, 0, 0, 45).axes
