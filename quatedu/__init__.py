@@ -27,9 +27,20 @@ Where things live
 array([0., 1., 0.])
 """
 
-import numpy as np  # noqa: F401  (used by the docstring example)
+import numpy as np
 
-from .algebra import conjugate, dot, exp, inverse, log, multiply, norm, normalize, power, squared_norm
+from .algebra import (
+    conjugate,
+    dot,
+    exp,
+    inverse,
+    log,
+    multiply,
+    norm,
+    normalize,
+    power,
+    squared_norm,
+)
 from .euler import SEQUENCES, GimbalLockWarning, from_euler, is_proper_euler, to_euler
 from .interpolate import lerp, nlerp, slerp, slerp_by_powers, squad, squad_control_points
 from .quaternion import Quaternion

@@ -129,7 +129,7 @@ def normalize(q):
 
 
 def _vector_length(q):
-    w, x, y, z = unstack(q)
+    _, x, y, z = unstack(q)
     return np.sqrt(x * x + y * y + z * z)
 
 

@@ -61,7 +61,11 @@ def parse_sequence(seq):
 
 
 def is_proper_euler(seq):
-    """True for a proper Euler sequence (first axis = last axis, e.g. ``'zxz'``)."""
+    """True for a proper Euler sequence (first axis = last axis, e.g. ``'zxz'``).
+
+    >>> is_proper_euler("ZXZ"), is_proper_euler("xyz")
+    (True, False)
+    """
     axes, _ = parse_sequence(seq)
     return axes[0] == axes[2]
 

@@ -143,6 +143,11 @@ def squad_control_points(keys):
     with :math:`s_0 = q_0` and :math:`s_{n-1} = q_{n-1}` at the ends. ``keys`` has shape
     (n, 4) with n ≥ 2; the keys are first made sign-consistent (each on the same side
     of the sphere as the one before), so every segment takes its short way.
+
+    >>> from quatedu import from_axis_angle
+    >>> keys = from_axis_angle([0, 0, 1], [0.0, 1.0, 2.0])   # evenly spaced turns about z
+    >>> bool(np.allclose(squad_control_points(keys), keys))  # ... need no correction
+    True
     """
     keys = _consistent_keys(keys)
     points = keys.copy()

@@ -9,8 +9,8 @@ make headlessly.
 ['complex_rotation', 'product']
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from . import plotting
 

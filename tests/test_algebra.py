@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import quaternion_components, random_quaternions, scipy_rotation
 from hypothesis import given
 from hypothesis import strategies as st
 
 import quatedu as qe
-from conftest import quaternion_components, random_quaternions, scipy_rotation
 
 ONE, I, J, K = np.eye(4)
 

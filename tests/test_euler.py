@@ -5,12 +5,12 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import random_quaternions, same_rotation
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
-from conftest import random_quaternions, same_rotation
 
 TAIT_BRYAN = [s for s in qe.SEQUENCES if not qe.is_proper_euler(s)]
 PROPER = [s for s in qe.SEQUENCES if qe.is_proper_euler(s)]

@@ -2,12 +2,12 @@
 
 import numpy as np
 import pytest
+from conftest import IDENTITY, random_quaternions, same_rotation, unit_quaternions
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation, Slerp
 
 import quatedu as qe
-from conftest import IDENTITY, random_quaternions, same_rotation, unit_quaternions
 
 QUARTER_TURN_Z = qe.from_axis_angle([0, 0, 1], np.pi / 2)
 HALF_TURN_Z = np.array([0.0, 0.0, 0.0, 1.0])

@@ -52,6 +52,7 @@ def test_notebooks_are_committed_stripped():
             [sys.executable, "-m", "nbstripout", "--verify", "--keep-id", str(path)],
             capture_output=True,
             text=True,
+            check=False,
         )
         assert result.returncode == 0, f"{path.name} has outputs: run `make strip`\n{result.stdout}"
         notebook = json.loads(path.read_text())

@@ -3,11 +3,6 @@
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given
-from hypothesis import strategies as st
-from scipy.spatial.transform import Rotation
-
-import quatedu as qe
 from conftest import (
     HALF_TURN_X,
     IDENTITY,
@@ -20,6 +15,11 @@ from conftest import (
     scipy_rotation,
     unit_quaternions,
 )
+from hypothesis import given
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
+
+import quatedu as qe
 
 # --- laws -------------------------------------------------------------------------------
 

@@ -4,10 +4,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
-import pytest  # noqa: E402
+import matplotlib.pyplot as plt
+import pytest
 
-from quatedu import plotting, widgets  # noqa: E402
+from quatedu import plotting, widgets
 
 
 @pytest.fixture(autouse=True)
