@@ -5,9 +5,11 @@ A quaternion :math:`q = w + x\,i + y\,j + z\,k` is stored as the array ``(w, x, 
 everything else follows from it.
 """
 
+import contextlib
+
 import numpy as np
 
-from .arrays import as_components, is_symbolic, leading_shape, sqrt, stack, unstack
+from .arrays import as_components, blockwise, is_symbolic, leading_shape, sqrt, stack, unstack
 
 
 def _quaternions(*named, symbolic=None):
@@ -38,6 +40,11 @@ def multiply(p, q):
     array([ 0.,  0.,  0., -1.])
     """
     p, q = _quaternions((p, "p"), (q, "q"))
+    return _hamilton_product(p, q)
+
+
+@blockwise(1, 1)
+def _hamilton_product(p, q):
     pw, px, py, pz = unstack(p)
     qw, qx, qy, qz = unstack(q)
     return stack(
@@ -92,6 +99,21 @@ def _require_nonzero(length, q, action):
             f"cannot {action} the zero quaternion (0, 0, 0, 0){where}: it has no "
             "direction and no inverse; any non-zero quaternion is accepted"
         )
+
+
+@contextlib.contextmanager
+def reporting_zero_quaternions(q, action):
+    """Run a formula that divides by |q|²; if it meets the zero quaternion, say where.
+
+    The division itself is the check (numpy raises instead of returning inf), so a
+    batch costs no extra pass unless it does hold a zero quaternion.
+    """
+    try:
+        with np.errstate(divide="raise"):
+            yield
+    except FloatingPointError:
+        _require_nonzero(squared_norm(q), q, action)
+        raise
 
 
 def inverse(q):

@@ -11,7 +11,13 @@ The elementwise functions here (``sqrt``, ``sin``, ``cos``, ``atan2``) dispatch 
 that distinction: numpy's ufuncs for numbers, sympy's functions for symbols.
 """
 
+import functools
+import math
+
 import numpy as np
+
+#: Large numeric batches are evaluated in blocks of this many elements (see ``blockwise``).
+BLOCK_SIZE = 1 << 15
 
 
 def is_symbolic(*values):
@@ -135,3 +141,40 @@ sqrt = _elementwise(np.sqrt, "sqrt")
 sin = _elementwise(np.sin, "sin")
 cos = _elementwise(np.cos, "cos")
 atan2 = _elementwise(np.arctan2, "atan2")
+
+
+def blockwise(*core_ndims):
+    """Evaluate a numeric formula over blocks of its (broadcast) leading axes.
+
+    ``core_ndims`` gives, per argument, how many trailing axes are its own (1 for a
+    quaternion or vector, 2 for a matrix, 0 for a scalar such as t). On a batch of a
+    million, one numpy expression allocates temporaries of megabytes each, and filling
+    fresh memory costs more than the arithmetic; in blocks of ``BLOCK_SIZE`` the
+    temporaries stay small, in cache, and are reused, which about halves the time.
+    The results are the same numbers. Small and symbolic inputs go straight through;
+    keyword arguments are passed to every call unchanged.
+    """
+
+    def decorate(formula):
+        @functools.wraps(formula)
+        def run(*arrays, **options):
+            cores = [a.shape[a.ndim - k :] for a, k in zip(arrays, core_ndims)]
+            leading = np.broadcast_shapes(*(a.shape[: a.ndim - k] for a, k in zip(arrays, core_ndims)))
+            count = math.prod(leading)
+            if count <= 2 * BLOCK_SIZE or any(a.dtype == object for a in arrays):
+                return formula(*arrays, **options)
+            flat = [
+                np.broadcast_to(a, leading + core).reshape((count,) + core)
+                for a, core in zip(arrays, cores)
+            ]
+            first = formula(*(f[:BLOCK_SIZE] for f in flat), **options)
+            result = np.empty((count,) + first.shape[1:], first.dtype)
+            result[:BLOCK_SIZE] = first
+            for start in range(BLOCK_SIZE, count, BLOCK_SIZE):
+                block = (f[start : start + BLOCK_SIZE] for f in flat)
+                result[start : start + BLOCK_SIZE] = formula(*block, **options)
+            return result.reshape(leading + first.shape[1:])
+
+        return run
+
+    return decorate

@@ -21,7 +21,7 @@ import warnings
 import numpy as np
 
 from .algebra import _quaternions, _require_nonzero, multiply
-from .arrays import as_components, cos, is_symbolic, sin
+from .arrays import as_components, blockwise, cos, is_symbolic, sin
 
 AXES = "xyz"
 
@@ -134,8 +134,23 @@ def to_euler(q, seq, degrees=False):
     """
     axes, extrinsic = parse_sequence(seq)
     (q,) = _quaternions((q, "q"), symbolic=False)
+    _require_nonzero(np.einsum("...i,...i->...", q, q), q, "convert to Euler angles")
+    angles_and_lock = _euler_angles(q, axes=axes, extrinsic=extrinsic)
+    angles, locked = angles_and_lock[..., :3], angles_and_lock[..., 3]
+    if np.any(locked):
+        warnings.warn(
+            f"gimbal lock in {seq!r}: the first and third axes line up, so only the sum "
+            "or difference of their angles is defined; the third angle is set to 0",
+            GimbalLockWarning,
+            stacklevel=2,
+        )
+    return np.rad2deg(angles) if degrees else angles
+
+
+@blockwise(1)
+def _euler_angles(q, axes, extrinsic):
+    """The angles of the extrinsic (or intrinsic) sequence ``axes``, then a gimbal-lock flag."""
     w = q[..., 0]
-    _require_nonzero(np.sum(q * q, axis=-1), q, "convert to Euler angles")
     if not extrinsic:
         axes = axes[::-1]  # intrinsic ABC(a, b, c) is extrinsic cba(c, b, a)
     i, j, k = axes
@@ -156,12 +171,6 @@ def to_euler(q, seq, degrees=False):
     at_pi = np.abs(middle - np.pi) <= GIMBAL_LOCK_TOLERANCE
     locked = at_zero | at_pi
     if np.any(locked):
-        warnings.warn(
-            f"gimbal lock in {seq!r}: the first and third axes line up, so only the sum "
-            "or difference of their angles is defined; the third angle is set to 0",
-            GimbalLockWarning,
-            stacklevel=2,
-        )
         # Give the whole turn to the user's first angle, which is the extrinsic first
         # angle here, or the extrinsic third one for an intrinsic sequence.
         if extrinsic:
@@ -179,4 +188,4 @@ def to_euler(q, seq, degrees=False):
         angles[..., 1] = middle  # in [0, pi]: keep pi as pi
     if not extrinsic:
         angles = angles[..., ::-1]
-    return np.rad2deg(angles) if degrees else angles
+    return np.concatenate([angles, locked[..., None]], axis=-1)

@@ -13,7 +13,7 @@ the long one. ``nlerp`` and ``slerp`` take the short one by default.
 import numpy as np
 
 from .algebra import _quaternions, exp, inverse, log, multiply, normalize
-from .arrays import dot
+from .arrays import blockwise, dot
 
 
 def _pair_and_t(q0, q1, t):
@@ -24,9 +24,10 @@ def _pair_and_t(q0, q1, t):
 
 def _unit(q):
     """Normalise q, leaving quaternions that are already unit bit for bit as given."""
-    already = np.abs(dot(q, q) - 1) <= 4 * np.finfo(q.dtype).eps
-    if np.all(already):
+    length2, tolerance = dot(q, q), 4 * np.finfo(q.dtype).eps
+    if length2.size == 0 or (length2.min() >= 1 - tolerance and length2.max() <= 1 + tolerance):
         return q
+    already = np.abs(length2 - 1) <= tolerance
     return np.where(already[..., None], q, normalize(q))
 
 
@@ -98,7 +99,11 @@ def slerp(q0, q1, t, shortest=True):
     array([0.7071, 0.    , 0.    , 0.7071])
     """
     q0, q1, t = _pair_and_t(q0, q1, t)
-    q0, q1 = _unit(q0), _unit(q1)
+    return _great_circle(_unit(q0), _unit(q1), t, shortest=shortest)
+
+
+@blockwise(1, 1, 1)
+def _great_circle(q0, q1, t, shortest):
     cosine = dot(q0, q1)[..., None]
     if shortest:  # q1 and -q1 are one rotation: go to the one on q0's side
         flip = np.where(cosine < 0, -1.0, 1.0)

@@ -12,10 +12,11 @@ column vectors, in right-handed axes.
 
 import numpy as np
 
-from .algebra import _require_nonzero, normalize
+from .algebra import normalize, reporting_zero_quaternions
 from .arrays import (
     as_components,
     as_scalars,
+    blockwise,
     cos,
     is_symbolic,
     leading_shape,
@@ -87,14 +88,6 @@ def to_axis_angle(q):
     return axis, angle
 
 
-def _rotation_quaternion(q, symbolic):
-    q = as_components(q, 4, "q", symbolic)
-    w, x, y, z = unstack(q)
-    length2 = w * w + x * x + y * y + z * z
-    _require_nonzero(length2, q, "rotate by")
-    return q, (w, x, y, z), length2
-
-
 def rotate(q, v):
     r"""Turn the vector(s) ``v`` by q: the vector part of :math:`q\,(0, v)\,q^{-1}`.
 
@@ -112,11 +105,18 @@ def rotate(q, v):
     array([0., 2., 0.])
     """
     symbolic = is_symbolic(q, v)
-    q, (w, x, y, z), length2 = _rotation_quaternion(q, symbolic)
+    q = as_components(q, 4, "q", symbolic)
     v = as_components(v, 3, "v", symbolic)
     leading_shape((q, "q"), (v, "v"))
+    with reporting_zero_quaternions(q, "rotate by"):
+        return _rotate(q, v)
+
+
+@blockwise(1, 1)
+def _rotate(q, v):
+    w, x, y, z = unstack(q)
     vx, vy, vz = unstack(v)
-    scale = 2 / length2
+    scale = 2 / (w * w + x * x + y * y + z * z)
     tx = scale * (y * vz - z * vy)
     ty = scale * (z * vx - x * vz)
     tz = scale * (x * vy - y * vx)
@@ -148,9 +148,15 @@ def to_matrix(q):
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    symbolic = is_symbolic(q)
-    q, (w, x, y, z), length2 = _rotation_quaternion(q, symbolic)
-    s = 2 / length2
+    q = as_components(q, 4, "q", is_symbolic(q))
+    with reporting_zero_quaternions(q, "rotate by"):
+        return _rotation_matrix(q)
+
+
+@blockwise(1)
+def _rotation_matrix(q):
+    w, x, y, z = unstack(q)
+    s = 2 / (w * w + x * x + y * y + z * z)
     xs, ys, zs = x * s, y * s, z * s
     wx, wy, wz = w * xs, w * ys, w * zs
     xx, xy, xz = x * xs, x * ys, x * zs
@@ -176,21 +182,13 @@ def _as_rotation_matrices(R):
         )
     if not np.all(np.isfinite(R)):
         raise ValueError("R must have finite entries; got nan or inf")
-    # the nine entries as contiguous arrays, entries[row][column]
-    entries = np.ascontiguousarray(np.moveaxis(R, (-2, -1), (0, 1)))
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = entries
-    determinant = r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20)
+    determinant, gram_error = np.moveaxis(_rotation_defects(R), -1, 0)
     if np.any(determinant <= 0):
         worst = float(np.min(determinant))
         raise ValueError(
             f"R is not a rotation: det R = {worst:.3g}, and a rotation has det R = +1 "
             "(a negative determinant is a reflection, zero a projection)"
         )
-    gram_error = sum(
-        (sum(entries[a, c] * entries[b, c] for c in range(3)) - (a == b)) ** 2 * (1 if a == b else 2)
-        for a in range(3)
-        for b in range(a, 3)
-    )
     worst = float(np.sqrt(np.max(gram_error)))
     if worst > ORTHOGONALITY_TOLERANCE:
         raise ValueError(
@@ -198,7 +196,21 @@ def _as_rotation_matrices(R):
             f"{ORTHOGONALITY_TOLERANCE:g} (small drift, say 1e-10, is fine; "
             "re-orthogonalise a drifted matrix first)"
         )
-    return entries
+    return R
+
+
+@blockwise(2)
+def _rotation_defects(R):
+    """det R and |R R^T - I|^2 (Frobenius), side by side in the last axis."""
+    entries = np.moveaxis(R, (-2, -1), (0, 1))  # entries[row][column]
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = entries
+    determinant = r00 * (r11 * r22 - r12 * r21) - r01 * (r10 * r22 - r12 * r20) + r02 * (r10 * r21 - r11 * r20)
+    gram_error = sum(
+        (sum(entries[a, c] * entries[b, c] for c in range(3)) - (a == b)) ** 2 * (1 if a == b else 2)
+        for a in range(3)
+        for b in range(a, 3)
+    )
+    return np.stack([determinant, gram_error], axis=-1)
 
 
 def from_matrix(R):
@@ -220,7 +232,12 @@ def from_matrix(R):
     >>> from_matrix(np.diag([1, -1, -1]))                    # half turn about x
     array([0., 1., 0., 0.])
     """
-    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = _as_rotation_matrices(R)
+    return _shepperd(_as_rotation_matrices(R))
+
+
+@blockwise(2)
+def _shepperd(R):
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = np.moveaxis(R, (-2, -1), (0, 1))
     trace = r00 + r11 + r22
     ww, xx, yy, zz = 1 + trace, 1 + 2 * r00 - trace, 1 + 2 * r11 - trace, 1 + 2 * r22 - trace
     wx, wy, wz = r21 - r12, r02 - r20, r10 - r01
