@@ -14,6 +14,7 @@ REQUIRED = {
 RECOMMENDED = {
     "scipy": "SciPy's Rotation, the independent check in each chapter",
     "ipykernel": "running the notebooks",
+    "jupyterlab_widgets": "showing the sliders inside JupyterLab",
 }
 
 

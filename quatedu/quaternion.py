@@ -22,8 +22,8 @@ class Quaternion:
 
     >>> i, j = Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0)
     >>> i * j
-    Quaternion(0.0, 0.0, 0.0, 1.0)
-    >>> print(Quaternion(1, 2, 3, 4) * Quaternion(5, 6, 7, 8))
+    k
+    >>> Quaternion(1, 2, 3, 4) * Quaternion(5, 6, 7, 8)
     -60 + 12i + 30j + 24k
     """
 
@@ -206,19 +206,12 @@ class Quaternion:
         return bool(close or as_rotation and np.allclose(a, -b, atol=atol))
 
     def __repr__(self):
-        return "Quaternion({}, {}, {}, {})".format(*(repr(_plain(c)) for c in self.components))
-
-    def __str__(self):
         return _written(self.components, str)
 
     def _repr_latex_(self):
         import sympy
 
         return "$" + _written(self.components, sympy.latex) + "$"
-
-
-def _plain(c):
-    return float(c) if isinstance(c, (float, np.floating)) else c
 
 
 def _written(components, show):

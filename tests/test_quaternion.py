@@ -42,7 +42,8 @@ def test_repr_and_str_read_like_the_page():
     assert str(Quaternion(0, -1, 0, 0.5)) == "-i + 0.5k"
     assert str(Quaternion.parse("1 - j")) == "1 - j"
     assert str(Quaternion()) == "0"
-    assert repr(Quaternion(1, 0, 0, 0)) == "Quaternion(1.0, 0.0, 0.0, 0.0)"
+    assert repr(Quaternion(1, 0, 0, 0)) == "1"
+    assert repr(Quaternion(0, 0, 0, 1) * Quaternion(0, 1, 0, 0)) == "j"  # k i = j
 
 
 def test_latex_and_symbols():
