@@ -22,6 +22,7 @@ test: $(INSTALLED)
 
 benchmark: $(INSTALLED)
 	$(BIN)/python benchmarks/core.py
+	$(BIN)/python benchmarks/widgets.py
 
 strip: $(INSTALLED)
 	$(BIN)/nbstripout --keep-id notebooks/*.ipynb

@@ -41,7 +41,14 @@ from .algebra import (
     power,
     squared_norm,
 )
-from .euler import SEQUENCES, GimbalLockWarning, from_euler, is_proper_euler, to_euler
+from .euler import (
+    SEQUENCES,
+    GimbalLockWarning,
+    euler_rate_jacobian,
+    from_euler,
+    is_proper_euler,
+    to_euler,
+)
 from .interpolate import lerp, nlerp, slerp, slerp_by_powers, squad, squad_control_points
 from .quaternion import Quaternion
 from .rotation import from_axis_angle, from_matrix, rotate, to_axis_angle, to_matrix
@@ -58,6 +65,7 @@ __all__ = [
     "Quaternion",
     "conjugate",
     "dot",
+    "euler_rate_jacobian",
     "exp",
     "from_axis_angle",
     "from_euler",

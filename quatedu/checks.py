@@ -207,3 +207,106 @@ def first_x_then_z_matrix(answer):
         [(Rx @ Rz, "that is Rx Rz, which applies Rz first: as with quaternions, the right-hand factor acts first.")],
         what="the matrix",
     )
+
+
+# --- chapter 4: Euler angles ------------------------------------------------------------
+
+
+def _euler_q(angles_degrees, seq):
+    from .euler import from_euler
+
+    return from_euler(angles_degrees, seq, degrees=True)
+
+
+def zyx_by_hand(answer):
+    """'ZYX' (40°, 30°, 20°) composed from three axis quaternions."""
+    qz, qy, qx = _turn(Z, 40), _turn(Y, 30), _turn(X, 20)
+    return _check(
+        answer,
+        _euler_q([40, 30, 20], "ZYX"),
+        [(algebra.multiply(qx, algebra.multiply(qy, qz)), "that is qx qy qz, the extrinsic order: for intrinsic 'ZYX' the first turn, about z, stands leftmost.")],
+        as_rotation=True,
+    )
+
+
+def extrinsic_partner_of_zxy(answer):
+    """The extrinsic sequence that, with the angles reversed, equals intrinsic 'ZXY'."""
+    if answer is Ellipsis:
+        return None
+    if not isinstance(answer, str):
+        return _say(False, f"give the sequence as a string such as 'xyz'; got {answer!r}")
+    if answer == "yxz":
+        return _say(True, "right: intrinsic ABC(a, b, c) is extrinsic cba(c, b, a).")
+    if answer == "zxy":
+        return _say(False, "the same letters in lowercase: turning about fixed axes reverses the order.")
+    if answer.isupper():
+        return _say(False, "uppercase names are intrinsic (moving axes); the extrinsic partner is lowercase.")
+    return _say(False, f"{answer!r} is not the partner: reverse the letters and make them lowercase.")
+
+
+def tutorial_from_euler(answer):
+    """The tutorial's FromEuler(pitch=10, yaw=20, roll=30) (degrees) as a quatedu quaternion."""
+    from .euler import from_euler
+
+    return _check(
+        answer,
+        _euler_q([20, 10, 30], "ZYX"),
+        [
+            (_euler_q([10, 20, 30], "ZYX"), "you kept the tutorial's argument order (pitch, yaw, roll): 'ZYX' takes (yaw, pitch, roll)."),
+            (from_euler([20, 10, 30], "ZYX"), "you passed degrees as radians: add degrees=True."),
+        ],
+        as_rotation=True,
+    )
+
+
+# --- chapter 5: gimbal lock -------------------------------------------------------------
+
+
+def det_at_pitch_60(answer):
+    """|det J| of the 'ZYX' Euler-rate Jacobian at pitch 60°."""
+    return _check(
+        np.abs(answer) if answer is not Ellipsis and np.ndim(answer) == 0 and not isinstance(answer, str) else answer,
+        0.5,
+        [(np.sin(np.pi / 3), "that is sin 60°: for a Tait–Bryan sequence det J = ±cos(pitch).")],
+        what="|det J|",
+    )
+
+
+def locked_pitches(answer):
+    """The pitch angles (degrees, in [-90, 90]) at which 'ZYX' is in gimbal lock."""
+    if answer is Ellipsis:
+        return None
+    try:
+        values = sorted(float(a) for a in answer)
+    except (TypeError, ValueError):
+        return _say(False, f"give a list of angles in degrees, such as [10, 20]; got {answer!r}")
+    if len(values) == 2 and np.allclose(values, [-90, 90]):
+        return _say(True, "right: at pitch ±90° the yaw and roll axes line up.")
+    if len(values) == 1 and values[0] == 0:
+        return _say(False, "at pitch 0 det J = ±1: as far from gimbal lock as it gets.")
+    if len(values) == 1 and abs(values[0]) == 90:
+        return _say(False, "that is one of them; the other side is locked too.")
+    return _say(False, f"{values} is not it: where is cos(pitch) = 0?")
+
+
+def angles_at_lock(answer):
+    """What to_euler returns, in degrees, for 'ZYX' (yaw 30°, pitch 90°, roll 10°)."""
+    return _check(
+        answer,
+        [20.0, 90.0, 0.0],
+        [([40.0, 90.0, 0.0], "at pitch +90° only yaw − roll is defined, not yaw + roll: check with from_euler."),
+         ([30.0, 90.0, 10.0], "to_euler cannot know the split: it sets the third angle to 0 and gives the first the rest.")],
+        what="the angles",
+    )
+
+
+def local_yaw_when_pitched_up(answer):
+    """Pitched up (pitch −90° in 'ZYX'), then a local yaw of 30° about the body's vertical."""
+    pitched = _euler_q([0, -90, 0], "ZYX")
+    yaw = _turn(Z, 30)
+    return _check(
+        answer,
+        algebra.multiply(pitched, yaw),
+        [(algebra.multiply(yaw, pitched), "that turns about the world's z axis, which is the body's roll axis at this attitude: multiply on the right for a local turn.")],
+        as_rotation=True,
+    )

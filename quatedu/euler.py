@@ -21,6 +21,7 @@ import warnings
 import numpy as np
 
 from .algebra import _quaternions, _require_nonzero, multiply
+from .rotation import rotate
 from .arrays import as_components, blockwise, cos, is_symbolic, sin
 
 AXES = "xyz"
@@ -102,6 +103,35 @@ def from_euler(angles, seq, degrees=False):
     if extrinsic:
         return multiply(third, multiply(second, first))
     return multiply(multiply(first, second), third)
+
+
+def euler_rate_jacobian(angles, seq, degrees=False):
+    r"""The matrix J with :math:`\omega = J\,\dot{oldsymbol	heta}`: Euler-angle rates to angular velocity.
+
+    :math:`\omega` is the angular velocity in world axes. Column n of J is the world
+    direction of the n-th turn's axis at these angles: for intrinsic ``ABC``,
+    :math:`(e_A,\; R_A e_B,\; R_A R_B e_C)`; for extrinsic ``abc``,
+    :math:`(R_c R_b e_a,\; R_c e_b,\; e_c)`. Where :math:`\det J = 0` a direction of
+    turning cannot be reached by any angle rates: that is gimbal lock
+    (:math:`\det J = \pm\coseta` for Tait–Bryan, :math:`\pm\sineta` for proper Euler).
+
+    >>> J = euler_rate_jacobian([0.3, np.pi / 2, -0.2], "ZYX")
+    >>> round(abs(float(np.linalg.det(J))), 12)       # pitch 90°: locked
+    0.0
+    """
+    axes, extrinsic = parse_sequence(seq)
+    angles = as_components(angles, 3, "angles")
+    if degrees:
+        angles = np.deg2rad(angles)
+    turns = [_axis_turn(axis, angles[..., n], False) for n, axis in enumerate(axes)]
+    unit = np.eye(3)
+    if extrinsic:
+        outer = multiply(turns[2], turns[1])
+        columns = [rotate(outer, unit[axes[0]]), rotate(turns[2], unit[axes[1]]), np.broadcast_to(unit[axes[2]], angles.shape)]
+    else:
+        inner = multiply(turns[0], turns[1])
+        columns = [np.broadcast_to(unit[axes[0]], angles.shape), rotate(turns[0], unit[axes[1]]), rotate(inner, unit[axes[2]])]
+    return np.stack(columns, axis=-1)
 
 
 def _sympy_pi():

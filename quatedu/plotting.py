@@ -13,6 +13,8 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from . import algebra, rotation
 from .quaternion import Quaternion
 
+IDENTITY_ROTATION = np.array([1.0, 0.0, 0.0, 0.0])
+
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z, as in most 3-D software
 
 # A letter F: it has no symmetry, so every rotation or reflection of it shows.
@@ -23,10 +25,11 @@ LETTER_F = np.array(
 
 
 def aircraft_triangles():
-    """A small paper aircraft as triangles, shape (n, 3, 3), nose along +x, up along +z.
+    """A small paper aircraft as triangles, shape (n, 3, 3): nose +x, left wing +y, up +z.
 
     Its own axes are the aircraft axes: longitudinal x (roll), lateral y (pitch),
-    vertical z (yaw).
+    vertical z (yaw), right-handed with z up. So a positive yaw turns the nose to the
+    left, a positive pitch turns it *down*, and a positive roll lifts the left wing.
     """
     nose, tail = [1.0, 0, 0], [-0.7, 0, 0]
     left_wing, right_wing = [-0.5, 0.8, 0], [-0.5, -0.8, 0]
@@ -148,10 +151,191 @@ def draw_rotation(axis_x, axis_y, axis_z, angle_degrees):
     direction = axis / np.linalg.norm(axis)
     for n, (quaternion, name) in enumerate(((q, "q"), (-q, "−q"))):
         ax = fig.add_subplot(1, 2, n + 1, projection="3d")
-        draw_body(ax, rotation.from_axis_angle([0, 0, 1], 0.0), alpha=0.25)
+        draw_body(ax, IDENTITY_ROTATION, alpha=0.25)
         draw_body(ax, quaternion)
         ax.plot(*np.transpose([-1.1 * direction, 1.1 * direction]), color="k", ls="--", lw=1)
         written = ", ".join(f"{c:+.3f}" for c in quaternion)
-        _setup_3d(ax, f"{name} = ({written})")
+        _bare_3d(ax, f"{name} = ({written})")
     fig.suptitle(f"{angle_degrees:.0f}° about ({axis_x:g}, {axis_y:g}, {axis_z:g}): q and −q turn it alike")
     return fig
+
+
+# --- chapter 4: Euler angles ----------------------------------------------------------------
+
+AIRCRAFT_AXES = (
+    ("roll: longitudinal x", [1, 0, 0]),
+    ("pitch: lateral y", [0, 1, 0]),
+    ("yaw: vertical z", [0, 0, 1]),
+)
+
+
+def _bare_3d(ax, title, limit=1.1):
+    """A 3-D axes without ticks (faster to draw, easier to read on a projector)."""
+    _setup_3d(ax, title, limit)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    ax.set_zticks([])
+
+
+def draw_aircraft_axes():
+    """The aircraft with its three axes named: roll about x, pitch about y, yaw about z."""
+    fig = plt.figure(figsize=(6, 5))
+    ax = fig.add_subplot(projection="3d")
+    draw_body(ax, IDENTITY_ROTATION, axes_length=1.0)
+    for (name, axis), colour in zip(AIRCRAFT_AXES, AXIS_COLOURS):
+        ax.text(*(1.08 * np.asarray(axis, float)), name, color=colour)
+    _bare_3d(ax, "the aircraft's own axes")
+    ax.view_init(elev=25, azim=-60)
+    return fig
+
+
+def draw_euler_explorer(seq, first, second, third):
+    """The aircraft turned by three Euler angles (degrees) in the convention ``seq``.
+
+    The quaternion and the matrix are printed beside it.
+    """
+    from . import euler
+
+    angles = np.array([first, second, third], float)
+    q = euler.from_euler(angles, seq, degrees=True)
+    R = rotation.to_matrix(q)
+    fig = plt.figure(figsize=(10, 4.5))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    draw_body(ax, IDENTITY_ROTATION, alpha=0.25)
+    draw_body(ax, q)
+    kind = "extrinsic (world axes)" if seq.islower() else "intrinsic (body axes)"
+    _bare_3d(ax, f"'{seq}' {kind}: ({first:g}°, {second:g}°, {third:g}°)")
+    text = fig.add_subplot(1, 2, 2)
+    text.set_axis_off()
+    matrix_rows = "\n".join("  [" + "  ".join(f"{v:+.3f}" for v in row) + "]" for row in R)
+    text.text(
+        0,
+        0.95,
+        f"q = ({', '.join(f'{c:+.4f}' for c in q)})\n\nR =\n{matrix_rows}",
+        va="top",
+        family="monospace",
+    )
+    return fig
+
+
+# --- chapter 5: gimbal lock -------------------------------------------------------------------
+
+#: The rings of the gimbal: (name, local normal axis, radius); outer to inner, for 'ZYX'.
+GIMBAL_RINGS = (("yaw", 2, 1.55), ("pitch", 1, 1.35), ("roll", 0, 1.15))
+GIMBAL_COLOURS = ("tab:blue", "tab:green", "tab:red")
+
+
+def gimbal_ring_orientations(yaw, pitch, roll):
+    """The orientation of each ring of a 'ZYX' gimbal (radians), outer to inner.
+
+    The yaw ring turns about the world z axis; the pitch ring inside it about the
+    yawed y axis; the roll ring inside that, carrying the aircraft, about its own x.
+    """
+    yaw_turn, pitch_turn, roll_turn = (
+        rotation.from_axis_angle(axis, angle) for axis, angle in zip(np.eye(3)[::-1], (yaw, pitch, roll))
+    )
+    pitch_ring = algebra.multiply(yaw_turn, pitch_turn)
+    return yaw_turn, pitch_ring, algebra.multiply(pitch_ring, roll_turn)
+
+
+def _ring_points(q, normal_axis, radius, count=80):
+    angle = np.linspace(0, 2 * np.pi, count)
+    others = [a for a in range(3) if a != normal_axis]
+    circle = np.zeros((count, 3))
+    circle[:, others[0]] = radius * np.cos(angle)
+    circle[:, others[1]] = radius * np.sin(angle)
+    return rotation.rotate(q, circle)
+
+
+def _draw_gimbal_into(ax, yaw, pitch, roll):
+    orientations = gimbal_ring_orientations(yaw, pitch, roll)
+    for (name, normal, radius), q, colour in zip(GIMBAL_RINGS, orientations, GIMBAL_COLOURS):
+        ring = _ring_points(q, normal, radius)
+        ax.plot(*ring.T, color=colour, lw=3, label=f"{name} ring")
+        ax.plot(*ring[0], "o", color=colour)  # a mark, so the ring's own turn shows
+    draw_body(ax, orientations[-1])
+
+
+def draw_gimbal(yaw, pitch, roll):
+    """Three nested rings carrying the aircraft (angles in degrees), and det J against pitch.
+
+    At pitch ±90° the roll ring lies in the plane of the yaw ring: their axes coincide,
+    and yaw and roll make the same motion.
+    """
+    from .euler import euler_rate_jacobian
+
+    fig = plt.figure(figsize=(11, 4.8))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    _draw_gimbal_into(ax, *np.deg2rad([yaw, pitch, roll]))
+    _bare_3d(ax, f"yaw {yaw:g}°, pitch {pitch:g}°, roll {roll:g}°", limit=1.6)
+    ax.legend(loc="upper left", fontsize=9)
+    curve = fig.add_subplot(1, 2, 2)
+    pitches = np.linspace(-90, 90, 181)
+    dets = np.linalg.det(euler_rate_jacobian(np.stack([np.full(181, yaw), pitches, np.full(181, roll)], -1), "ZYX", degrees=True))
+    here = float(np.linalg.det(euler_rate_jacobian([yaw, pitch, roll], "ZYX", degrees=True)))
+    curve.plot(pitches, dets, color="0.4")
+    curve.plot([pitch], [here], "o", color="tab:red", ms=10)
+    curve.axhline(0, color="0.8", lw=1)
+    curve.set(xlabel="pitch (°)", ylabel="det J", title=f"det J = {here:+.3f}  (0: gimbal lock)", xlim=(-95, 95))
+    return fig
+
+
+def _nose_paths(pitch, turn, steps=30):
+    """Nose directions as the 'turn' grows from 0: Euler yaw angle, and a local yaw."""
+    from .euler import from_euler
+
+    turns = np.linspace(0, turn, steps)
+    by_euler = from_euler(np.stack([turns, np.full(steps, pitch), np.zeros(steps)], -1), "ZYX", degrees=True)
+    pitched = from_euler([0, pitch, 0], "ZYX", degrees=True)
+    by_quaternion = algebra.multiply(pitched, rotation.from_axis_angle([0, 0, 1], np.deg2rad(turns)))
+    nose = np.array([1.0, 0, 0])
+    return by_euler, by_quaternion, rotation.rotate(by_euler, nose), rotation.rotate(by_quaternion, nose)
+
+
+def draw_local_turns(pitch, turn):
+    """Pitched by ``pitch`` degrees (−90 is nose straight up), yaw by ``turn`` degrees, two ways.
+
+    Left: add ``turn`` to the Euler yaw angle (a turn about the world's vertical).
+    Right: turn by a quaternion about the aircraft's own vertical axis, q ← q q_z.
+    The dotted line is the path of the nose.
+    """
+    fig = plt.figure(figsize=(10, 4.8))
+    _draw_local_turns_into(fig, pitch, turn)
+    return fig
+
+
+def _draw_local_turns_into(fig, pitch, turn):
+    by_euler, by_quaternion, euler_nose, quaternion_nose = _nose_paths(pitch, turn)
+    titles = (f"Euler: yaw angle += {turn:.0f}°", f"quaternion: local yaw {turn:.0f}°")
+    for n, (path, nose, title) in enumerate(zip((by_euler, by_quaternion), (euler_nose, quaternion_nose), titles)):
+        ax = fig.add_subplot(1, 2, n + 1, projection="3d")
+        draw_body(ax, path[-1])
+        ax.plot(*(1.05 * nose).T, ":", color="k", lw=2)
+        _bare_3d(ax, title)
+        ax.view_init(elev=20, azim=-50)
+    fig.suptitle(f"pitch {pitch:.0f}° (−90°: nose straight up), then trying to yaw")
+
+
+def animate_gimbal_lock(pitch=-90, turn=60, frames=16):
+    """An animation of ``draw_local_turns`` as the turn grows: plays without a kernel.
+
+    Returns the matplotlib FuncAnimation; ``show_animation`` embeds it in a page.
+    """
+    from matplotlib.animation import FuncAnimation
+
+    fig = plt.figure(figsize=(8, 4))
+
+    def frame(n):
+        fig.clear()
+        _draw_local_turns_into(fig, pitch, turn * n / (frames - 1))
+
+    animation = FuncAnimation(fig, frame, frames=frames, interval=120)
+    plt.close(fig)  # shown through the animation only
+    return animation
+
+
+def show_animation(animation):
+    """The animation as self-contained HTML and JavaScript (controls included, no kernel needed)."""
+    from IPython.display import HTML
+
+    return HTML(animation.to_jshtml())

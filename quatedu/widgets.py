@@ -5,8 +5,8 @@ widget calls the function on every change; ``sample_calls`` lists calls with eac
 control at its default and its extremes, which the tests and benchmarks/widgets.py
 make headlessly.
 
->>> sorted(DEMOS)[:2]
-['complex_rotation', 'product']
+>>> sorted(DEMOS)[:3]
+['complex_rotation', 'euler_explorer', 'gimbal']
 """
 
 from collections.abc import Callable
@@ -83,10 +83,41 @@ def _rotation_controls():
     }
 
 
+def _euler_explorer_controls():
+    import ipywidgets
+
+    from .euler import SEQUENCES
+
+    return {
+        "seq": ipywidgets.Dropdown(options=list(SEQUENCES), value="ZYX", description="convention"),
+        "first": _slider(30.0, -180.0, 180.0, 5.0, "first (°)"),
+        "second": _slider(20.0, -90.0, 180.0, 5.0, "second (°)"),
+        "third": _slider(10.0, -180.0, 180.0, 5.0, "third (°)"),
+    }
+
+
+def _gimbal_controls():
+    return {
+        "yaw": _slider(30.0, -180.0, 180.0, 5.0, "yaw (°)"),
+        "pitch": _slider(-70.0, -90.0, 90.0, 5.0, "pitch (°)"),
+        "roll": _slider(20.0, -180.0, 180.0, 5.0, "roll (°)"),
+    }
+
+
+def _local_turn_controls():
+    return {
+        "pitch": _slider(-90.0, -90.0, 90.0, 5.0, "pitch (°)"),
+        "turn": _slider(45.0, 0.0, 180.0, 5.0, "yaw by (°)"),
+    }
+
+
 DEMOS = {
     "complex_rotation": Demo(plotting.draw_complex_rotation, _complex_rotation_controls),
     "product": Demo(plotting.draw_product, _product_controls),
     "rotation": Demo(plotting.draw_rotation, _rotation_controls),
+    "euler_explorer": Demo(plotting.draw_euler_explorer, _euler_explorer_controls),
+    "gimbal": Demo(plotting.draw_gimbal, _gimbal_controls),
+    "local_turns": Demo(plotting.draw_local_turns, _local_turn_controls),
 }
 
 
@@ -103,3 +134,18 @@ def product():
 def rotation():
     """Chapter 3: axis and angle sliders turning the aircraft, by q and by −q."""
     return DEMOS["rotation"].widget()
+
+
+def euler_explorer():
+    """Chapter 4: a convention dropdown and three angle sliders driving the aircraft."""
+    return DEMOS["euler_explorer"].widget()
+
+
+def gimbal():
+    """Chapter 5: yaw, pitch and roll sliders turning three nested rings, with det J."""
+    return DEMOS["gimbal"].widget()
+
+
+def local_turns():
+    """Chapter 5: yaw by an Euler angle and by a local quaternion turn, side by side."""
+    return DEMOS["local_turns"].widget()

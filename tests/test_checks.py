@@ -28,6 +28,19 @@ CASES = [
     (checks.x_turned_by_third_turn, [0, 1, 0], False, [0, 0, 1], "other way"),
     (checks.length_is_kept, [0, 3, 0], False, [0, 1, 0], "normalised"),
     (checks.first_x_then_z_matrix, RZ @ RX, False, RX @ RZ, "applies Rz first"),
+    (checks.zyx_by_hand, qe.from_euler([40, 30, 20], "ZYX", degrees=True), True,
+     qe.multiply(qe.from_axis_angle([1, 0, 0], D(20)),
+                 qe.multiply(qe.from_axis_angle([0, 1, 0], D(30)), qe.from_axis_angle([0, 0, 1], D(40)))),
+     "extrinsic order"),
+    (checks.extrinsic_partner_of_zxy, "yxz", False, "zxy", "reverses the order"),
+    (checks.tutorial_from_euler, qe.from_euler([20, 10, 30], "ZYX", degrees=True), True,
+     qe.from_euler([10, 20, 30], "ZYX", degrees=True), "argument order"),
+    (checks.det_at_pitch_60, -0.5, False, np.sin(D(60)), "cos(pitch)"),
+    (checks.locked_pitches, [90, -90], False, [0], "as far from gimbal lock"),
+    (checks.angles_at_lock, [20, 90, 0], False, [40, 90, 0], "yaw − roll"),
+    (checks.local_yaw_when_pitched_up,
+     qe.multiply(qe.from_euler([0, -90, 0], "ZYX", degrees=True), qe.from_axis_angle([0, 0, 1], D(30))), True,
+     qe.multiply(qe.from_axis_angle([0, 0, 1], D(30)), qe.from_euler([0, -90, 0], "ZYX", degrees=True)), "roll axis"),
 ]
 IDS = [case[0].__name__ for case in CASES]
 

@@ -150,3 +150,28 @@ def test_angles_need_three_components():
 def test_zero_quaternion_has_no_euler_angles():
     with pytest.raises(ValueError, match="zero quaternion"):
         qe.to_euler([0, 0, 0, 0], "xyz")
+
+
+# --- the Euler-rate Jacobian --------------------------------------------------------------
+
+
+@pytest.mark.parametrize("seq", qe.SEQUENCES)
+def test_euler_rate_jacobian_maps_angle_rates_to_angular_velocity(seq, rng):
+    angles = random_angles(rng, 5, seq)
+    J = qe.euler_rate_jacobian(angles, seq)
+    h = 1e-6
+    for n in range(3):
+        step = np.zeros(3)
+        step[n] = h
+        q_ahead, q_behind = qe.from_euler(angles + step, seq), qe.from_euler(angles - step, seq)
+        dq = (q_ahead - q_behind) / (2 * h)
+        omega = 2 * qe.multiply(dq, qe.conjugate(qe.from_euler(angles, seq)))[:, 1:]
+        assert np.allclose(J[:, :, n], omega, atol=1e-6)
+
+
+@pytest.mark.parametrize("seq", qe.SEQUENCES)
+def test_euler_rate_jacobian_determinant_is_cos_or_sin_of_the_middle_angle(seq, rng):
+    angles = random_angles(rng, 50, seq)
+    det = np.abs(np.linalg.det(qe.euler_rate_jacobian(angles, seq)))
+    expected = np.abs(np.sin(angles[:, 1]) if qe.is_proper_euler(seq) else np.cos(angles[:, 1]))
+    assert np.allclose(det, expected)
