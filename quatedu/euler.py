@@ -21,8 +21,8 @@ import warnings
 import numpy as np
 
 from .algebra import _quaternions, _require_nonzero, multiply
-from .rotation import rotate
 from .arrays import as_components, blockwise, cos, is_symbolic, sin
+from .rotation import rotate
 
 AXES = "xyz"
 
@@ -106,14 +106,14 @@ def from_euler(angles, seq, degrees=False):
 
 
 def euler_rate_jacobian(angles, seq, degrees=False):
-    r"""The matrix J with :math:`\omega = J\,\dot{oldsymbol	heta}`: Euler-angle rates to angular velocity.
+    r"""The matrix J with :math:`\omega = J\,\dot{\boldsymbol\theta}`: Euler-angle rates to angular velocity.
 
     :math:`\omega` is the angular velocity in world axes. Column n of J is the world
     direction of the n-th turn's axis at these angles: for intrinsic ``ABC``,
     :math:`(e_A,\; R_A e_B,\; R_A R_B e_C)`; for extrinsic ``abc``,
     :math:`(R_c R_b e_a,\; R_c e_b,\; e_c)`. Where :math:`\det J = 0` a direction of
     turning cannot be reached by any angle rates: that is gimbal lock
-    (:math:`\det J = \pm\coseta` for Tait–Bryan, :math:`\pm\sineta` for proper Euler).
+    (:math:`\det J = \pm\cos\beta` for Tait–Bryan, :math:`\pm\sin\beta` for proper Euler).
 
     >>> J = euler_rate_jacobian([0.3, np.pi / 2, -0.2], "ZYX")
     >>> round(abs(float(np.linalg.det(J))), 12)       # pitch 90°: locked

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 import sympy as sp
+from conftest import random_quaternions
 
 import quatedu as qe
 from quatedu import arrays
-from conftest import random_quaternions
 
 BIG = 3 * arrays.BLOCK_SIZE + 17  # several blocks and a ragged last one
 
