@@ -49,9 +49,17 @@ from .euler import (
     is_proper_euler,
     to_euler,
 )
-from .interpolate import lerp, nlerp, slerp, slerp_by_powers, squad, squad_control_points
+from .interpolate import (
+    angular_speed,
+    lerp,
+    nlerp,
+    slerp,
+    slerp_by_powers,
+    squad,
+    squad_control_points,
+)
 from .quaternion import Quaternion
-from .rotation import from_axis_angle, from_matrix, rotate, to_axis_angle, to_matrix
+from .rotation import angle_between, from_axis_angle, from_matrix, rotate, to_axis_angle, to_matrix
 
 __version__ = "0.1.0"
 
@@ -60,6 +68,8 @@ IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
 
 __all__ = [
     "IDENTITY",
+    "angle_between",
+    "angular_speed",
     "SEQUENCES",
     "GimbalLockWarning",
     "Quaternion",

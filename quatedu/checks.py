@@ -310,3 +310,69 @@ def local_yaw_when_pitched_up(answer):
         [(algebra.multiply(yaw, pitched), "that turns about the world's z axis, which is the body's roll axis at this attitude: multiply on the right for a local turn.")],
         as_rotation=True,
     )
+
+
+# --- chapter 6: interpolation ------------------------------------------------------------
+
+
+def slerp_from_formula(function):
+    """A learner's ``function(q0, q1, t)`` implementing slerp from the sine formula.
+
+    A function that returns None (its body still ``...``) counts as untried.
+    """
+    from . import interpolate
+
+    if function is Ellipsis:
+        return None
+    if not callable(function):
+        return _say(False, f"give a function of (q0, q1, t); got {function!r}")
+    try:
+        if function([1.0, 0, 0, 0], [1.0, 0, 0, 0], 0.5) is None:
+            return None  # the stub, still `...`: not tried yet
+    except Exception:  # the learner's code: its errors are reported below
+        pass
+    rng = np.random.default_rng(6)
+    pairs = rng.normal(size=(6, 2, 4))
+    pairs /= np.linalg.norm(pairs, axis=-1, keepdims=True)
+    for q0, q1 in pairs:
+        for t in (0.0, 0.3, 0.5, 1.0):
+            try:
+                got = np.asarray(function(q0, q1, t), dtype=float)
+            except Exception as error:  # the learner's code: report, do not crash
+                return _say(False, f"your function raised {type(error).__name__}: {error}")
+            if got.shape != (4,):
+                return _say(False, f"your function should return one quaternion of shape (4,); got shape {got.shape}")
+            if _close(got, interpolate.slerp(q0, q1, t), as_rotation=False):
+                continue
+            if _close(got, interpolate.slerp(q0, q1, t, shortest=False), as_rotation=False):
+                return _say(False, "right formula, but it takes the long way when q0·q1 < 0: flip q1 first.")
+            if _close(got, interpolate.nlerp(q0, q1, t), as_rotation=False):
+                return _say(False, "that is nlerp: slerp weighs q0 and q1 by sin((1−t)Ω)/sin Ω and sin(tΩ)/sin Ω.")
+            if _close(got, interpolate.lerp(q0, q1, t), as_rotation=False):
+                return _say(False, "that is lerp: slerp weighs q0 and q1 by sines of the angle, not by 1−t and t.")
+            return _say(False, f"not slerp: for t = {t} it returned {np.round(got, 4).tolist()}.")
+    return _say(True, "right: your slerp matches quatedu.slerp, the short way included.")
+
+
+def short_way_midpoint(answer):
+    """The midpoint of the short turn from the identity to −q_z(21°)."""
+    from . import interpolate
+
+    q1 = -_turn(Z, 21)
+    return _check(
+        answer,
+        interpolate.slerp([1, 0, 0, 0], q1, 0.5),
+        [(interpolate.slerp([1, 0, 0, 0], q1, 0.5, shortest=False), "that is the midpoint of the long way, a turn by 169.5° of the 339°: flip q1 when q0·q1 < 0.")],
+        as_rotation=True,
+    )
+
+
+def nlerp_midpoint_speed_ratio(answer):
+    """nlerp's angular speed at t = 1/2 over its mean speed, for a 180° turn."""
+    return _check(
+        answer,
+        4 / np.pi,
+        [(1.0, "1 is slerp's ratio, at every t; nlerp is faster in the middle."),
+         (2 / np.pi, "2/π is the ratio at the ends, where nlerp is slowest.")],
+        what="the ratio",
+    )

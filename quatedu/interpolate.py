@@ -68,7 +68,7 @@ def nlerp(q0, q1, t, shortest=True):
     array([0.7071, 0.    , 0.    , 0.7071])
     """
     q0, q1, t = _pair_and_t(q0, q1, t)
-    q0, q1 = normalize(q0), normalize(q1)
+    q0, q1 = _unit(q0), _unit(q1)
     return normalize(lerp(q0, _shortest(q0, q1, shortest), t[..., 0]))
 
 
@@ -204,3 +204,20 @@ def squad(keys, t):
     along_points = slerp(points[segment], points[segment + 1], h, shortest=False)
     return slerp(along_keys, along_points, 2 * h * (1 - h), shortest=False)
 
+
+
+def angular_speed(path, t):
+    r"""The angular speed (radians per unit of t) along sampled rotations ``path`` at ``t``.
+
+    Estimated between neighbouring samples, :math:`\omega_k \approx \theta(q_k, q_{k+1}) / (t_{k+1} - t_k)`,
+    and reported at the midpoints of t, so it has one entry fewer than ``t``.
+
+    >>> t = np.linspace(0, 1, 5)
+    >>> speed, _ = angular_speed(slerp([1, 0, 0, 0], [0, 0, 0, 1], t), t)   # a 180° turn
+    >>> bool(np.allclose(speed, np.pi))                                        # at constant speed
+    True
+    """
+    from .rotation import angle_between
+
+    path, t = np.asarray(path, float), np.asarray(t, float)
+    return angle_between(path[:-1], path[1:]) / np.diff(t), (t[:-1] + t[1:]) / 2

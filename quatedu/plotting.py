@@ -339,3 +339,159 @@ def show_animation(animation):
     from IPython.display import HTML
 
     return HTML(animation.to_jshtml())
+
+
+# --- chapter 6: interpolation -----------------------------------------------------------------
+
+
+def _preset_pairs():
+    turn = rotation.from_axis_angle
+    tilted = turn([1, 0, 0], np.deg2rad(30))
+    return {
+        "quarter turn about z": (IDENTITY_ROTATION, turn([0, 0, 1], np.pi / 2)),
+        "half turn about z (180°)": (IDENTITY_ROTATION, turn([0, 0, 1], np.pi)),
+        "150° about (1, 1, 0), from a tilt": (tilted, algebra.multiply(tilted, turn([1, 1, 0], np.deg2rad(150)))),
+        "21° about z, stored as −q": (IDENTITY_ROTATION, -turn([0, 0, 1], np.deg2rad(21))),
+    }
+
+
+#: Named pairs of orientations (q0, q1) for the interpolation demos.
+INTERPOLATION_PRESETS = _preset_pairs()
+INTERPOLANT_COLOURS = {"lerp": "tab:gray", "nlerp": "tab:orange", "slerp": "tab:blue"}
+
+
+def _interpolants(q0, q1, t, shortest):
+    from . import interpolate
+
+    if shortest and algebra.dot(q0, q1) < 0:
+        q1 = -q1  # lerp has no shortest flag of its own: give it the same end as the others
+    return {
+        "lerp": interpolate.lerp(q0, q1, t),
+        "nlerp": interpolate.nlerp(q0, q1, t, shortest=shortest),
+        "slerp": interpolate.slerp(q0, q1, t, shortest=shortest),
+    }
+
+
+def _sphere(ax):
+    around = np.linspace(0, 2 * np.pi, 60)
+    for height in np.linspace(-0.8, 0.8, 5):  # a few circles of latitude, and the equator
+        radius = np.sqrt(1 - height**2)
+        ax.plot(radius * np.cos(around), radius * np.sin(around), height, color="0.85", lw=0.6)
+
+
+def draw_interpolation(pair, t, shortest=True):
+    """lerp, nlerp and slerp between a preset pair of orientations, at parameter ``t``.
+
+    Left: the path of the nose tip on the unit sphere, with a dot every 0.1 of t for
+    nlerp and slerp (the same path, spaced differently), and the aircraft at t by slerp.
+    Middle: the length |q(t)|. Right: the angular speed, with the mean dashed.
+    """
+    from .interpolate import angular_speed
+
+    q0, q1 = INTERPOLATION_PRESETS[pair]
+    samples = np.linspace(0, 1, 201)
+    paths = _interpolants(q0, q1, samples, shortest)
+    now = _interpolants(q0, q1, t, shortest)
+    fig = plt.figure(figsize=(12, 4.2))
+    ax = fig.add_subplot(1, 3, 1, projection="3d")
+    _sphere(ax)
+    nose = np.array([1.0, 0, 0])
+    ax.plot(*rotation.rotate(paths["slerp"], nose).T, color="k", lw=1)
+    tenths = np.linspace(0, 1, 11)
+    for name in ("nlerp", "slerp"):
+        dots = rotation.rotate(_interpolants(q0, q1, tenths, shortest)[name], nose)
+        ax.plot(*dots.T, "o", color=INTERPOLANT_COLOURS[name], ms=5, label=f"{name}, every 0.1")
+    draw_body(ax, now["slerp"], axes_length=0.6)
+    _bare_3d(ax, f"t = {t:.2f}")
+    ax.legend(loc="upper left", fontsize=9)
+
+    lengths = fig.add_subplot(1, 3, 2)
+    for name, path in paths.items():
+        lengths.plot(samples, algebra.norm(path), color=INTERPOLANT_COLOURS[name], label=name)
+    lengths.axvline(t, color="tab:red", lw=1)
+    lengths.set(xlabel="t", ylabel="|q(t)|", title="lerp leaves the sphere", ylim=(0, 1.1))
+    lengths.set(xticks=[0, 0.5, 1], yticks=[0, 0.5, np.cos(np.pi / 4), 1], yticklabels=["0", "0.5", "0.707", "1"])
+    lengths.legend(loc="lower left")
+
+    speeds = fig.add_subplot(1, 3, 3)
+    total = float(rotation.angle_between(paths["slerp"][0], paths["slerp"][-1])) if shortest else None
+    for name in ("nlerp", "slerp"):
+        speed, middle = angular_speed(paths[name], samples)
+        speeds.plot(middle, np.degrees(speed), color=INTERPOLANT_COLOURS[name], label=name + (" (= lerp)" if name == "nlerp" else ""))
+    if total is not None:
+        speeds.axhline(np.degrees(total), color="0.6", ls="--", lw=1, label="mean")
+    speeds.axvline(t, color="tab:red", lw=1)
+    speeds.set(xlabel="t", ylabel="angular speed (° per unit t)", title="slerp turns at constant speed")
+    speeds.set_ylim(bottom=0)
+    speeds.set_xticks([0, 0.5, 1])
+    speeds.yaxis.set_major_locator(plt.MaxNLocator(4))
+    speeds.legend(loc="lower center", fontsize=9)
+    fig.subplots_adjust(left=0.02, right=0.98, wspace=0.3, bottom=0.13)
+    return fig
+
+
+def unit_formula_matrix(q):
+    """The matrix formula that assumes |q| = 1 (1 − 2(y² + z²), …), applied to any q as it is.
+
+    This is what code without normalisation does (the source tutorial's ``getMatrix``
+    among it): for a non-unit q, such as a lerp, the result is not a rotation.
+    """
+    w, x, y, z = np.moveaxis(np.asarray(q, float), -1, 0)
+    return np.moveaxis(
+        np.array(
+            [
+                [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+            ]
+        ),
+        (0, 1),
+        (-2, -1),
+    )
+
+
+def animate_interpolation(pair="half turn about z (180°)", frames=16):
+    """lerp (used as if it were unit), nlerp and slerp side by side, as a jshtml-ready animation."""
+    from matplotlib.animation import FuncAnimation
+
+    q0, q1 = INTERPOLATION_PRESETS[pair]
+    fig = plt.figure(figsize=(10, 3.8))
+    axes = [fig.add_subplot(1, 3, n + 1, projection="3d") for n in range(3)]
+    triangles = aircraft_triangles()
+
+    def frame(n):
+        t = n / (frames - 1)
+        current = _interpolants(q0, q1, t, True)
+        for ax, name in zip(axes, ("lerp", "nlerp", "slerp")):
+            ax.clear()
+            if name == "lerp":  # what code that assumes unit quaternions makes of it
+                shape = triangles @ unit_formula_matrix(current["lerp"]).T
+                ax.add_collection3d(Poly3DCollection(shape, facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5))
+            else:
+                draw_body(ax, current[name], axes_length=0.6)
+            turned = np.degrees(float(rotation.angle_between(q0, current[name])))
+            _bare_3d(ax, f"{name}: t = {t:.2f}, {turned:.0f}°")
+
+    animation = FuncAnimation(fig, frame, frames=frames, interval=150)
+    plt.close(fig)
+    return animation
+
+
+def draw_squad_speed(keys, samples_per_segment=200):
+    """Angular speed through a sequence of keys: squad against piecewise slerp."""
+    from .interpolate import angular_speed, slerp, squad
+
+    keys = np.asarray(keys, float)
+    t = np.linspace(0, len(keys) - 1, samples_per_segment * (len(keys) - 1) + 1)
+    segment = np.minimum(np.floor(t).astype(int), len(keys) - 2)
+    piecewise = slerp(keys[segment], keys[segment + 1], t - segment)
+    fig, ax = plt.subplots(figsize=(8, 3.8))
+    for path, name, colour in ((piecewise, "piecewise slerp", "tab:blue"), (squad(keys, t), "squad", "tab:purple")):
+        speed, middle = angular_speed(path, t)
+        ax.plot(middle, np.degrees(speed), color=colour, label=name)
+    for key in range(len(keys)):
+        ax.axvline(key, color="0.85", lw=1)
+    ax.set(xlabel="t (key index)", ylabel="angular speed (° per unit t)", title="through the keys: a jump at each key, or none")
+    ax.set_ylim(bottom=0)
+    ax.legend()
+    return fig

@@ -255,3 +255,20 @@ def _shepperd(R):
     row = np.take_along_axis(products, largest[None, None], axis=0)[0]
     row = row * (np.sign(row[0]) + (row[0] == 0))  # prefer w >= 0: q and -q are one rotation
     return np.moveaxis(row / np.sqrt(np.einsum("i...,i...->...", row, row)), 0, -1)
+
+
+def angle_between(p, q):
+    r"""The angle (radians, in :math:`[0, \pi]`) of the rotation that takes p to q.
+
+    .. math:: \theta = 2\operatorname{atan2}\bigl(|\operatorname{vec}(q p^*)|,\; |\operatorname{scalar}(q p^*)|\bigr)
+
+    computed from unit versions of p and q; q and −q give the same answer.
+
+    >>> round(float(np.degrees(angle_between([1, 0, 0, 0], from_axis_angle([0, 0, 1], np.pi / 3)))), 9)
+    60.0
+    """
+    from .algebra import conjugate, multiply
+
+    relative = multiply(normalize(q), conjugate(normalize(p)))
+    vector = np.sqrt(np.einsum("...i,...i->...", relative[..., 1:], relative[..., 1:]))
+    return 2 * np.arctan2(vector, np.abs(relative[..., 0]))

@@ -43,6 +43,8 @@ class Demo:
 
 
 def _extremes(control):
+    if isinstance(control.value, bool):
+        return [not control.value]
     if hasattr(control, "min") and hasattr(control, "max"):
         return [control.min, control.max]
     if hasattr(control, "options"):
@@ -111,6 +113,16 @@ def _local_turn_controls():
     }
 
 
+def _interpolation_controls():
+    import ipywidgets
+
+    return {
+        "pair": ipywidgets.Dropdown(options=list(plotting.INTERPOLATION_PRESETS), value="half turn about z (180°)", description="from → to"),
+        "t": _slider(0.25, 0.0, 1.0, 0.01, "t"),
+        "shortest": ipywidgets.Checkbox(value=True, description="shortest path"),
+    }
+
+
 DEMOS = {
     "complex_rotation": Demo(plotting.draw_complex_rotation, _complex_rotation_controls),
     "product": Demo(plotting.draw_product, _product_controls),
@@ -118,6 +130,7 @@ DEMOS = {
     "euler_explorer": Demo(plotting.draw_euler_explorer, _euler_explorer_controls),
     "gimbal": Demo(plotting.draw_gimbal, _gimbal_controls),
     "local_turns": Demo(plotting.draw_local_turns, _local_turn_controls),
+    "interpolation": Demo(plotting.draw_interpolation, _interpolation_controls),
 }
 
 
@@ -149,3 +162,8 @@ def gimbal():
 def local_turns():
     """Chapter 5: yaw by an Euler angle and by a local quaternion turn, side by side."""
     return DEMOS["local_turns"].widget()
+
+
+def interpolation():
+    """Chapter 6: lerp, nlerp and slerp between two orientations, with a t slider."""
+    return DEMOS["interpolation"].widget()

@@ -41,6 +41,9 @@ CASES = [
     (checks.local_yaw_when_pitched_up,
      qe.multiply(qe.from_euler([0, -90, 0], "ZYX", degrees=True), qe.from_axis_angle([0, 0, 1], D(30))), True,
      qe.multiply(qe.from_axis_angle([0, 0, 1], D(30)), qe.from_euler([0, -90, 0], "ZYX", degrees=True)), "roll axis"),
+    (checks.short_way_midpoint, qe.from_axis_angle([0, 0, 1], D(10.5)), True,
+     qe.slerp([1, 0, 0, 0], -qe.from_axis_angle([0, 0, 1], D(21)), 0.5, shortest=False), "long way"),
+    (checks.nlerp_midpoint_speed_ratio, 4 / np.pi, False, 1.0, "slerp's ratio"),
 ]
 IDS = [case[0].__name__ for case in CASES]
 
@@ -74,3 +77,22 @@ def test_checker_is_quiet_when_untried(checker, right, about_rotation, wrong, wo
 def test_checker_rejects_nonsense_without_crashing(checker, right, about_rotation, wrong, words, capsys):
     assert checker("not a number") is False
     assert "❌" in capsys.readouterr().out
+
+
+def test_slerp_checker_accepts_a_correct_slerp_and_names_the_usual_mistakes(capsys):
+    def long_way(q0, q1, t):
+        return qe.slerp(q0, q1, t, shortest=False)
+
+    assert checks.slerp_from_formula(qe.slerp) is True
+    assert checks.slerp_from_formula(long_way) is False
+    assert "long way" in capsys.readouterr().out
+    assert checks.slerp_from_formula(qe.nlerp) is False
+    assert "that is nlerp" in capsys.readouterr().out
+    assert checks.slerp_from_formula(lambda q0, q1, t: 1 / 0) is False
+    assert "ZeroDivisionError" in capsys.readouterr().out
+    assert checks.slerp_from_formula(...) is None
+
+    def stub(q0, q1, t): ...
+
+    assert checks.slerp_from_formula(stub) is None
+    assert capsys.readouterr().out == ""

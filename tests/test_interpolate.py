@@ -174,3 +174,27 @@ def test_squad_bad_input():
         qe.squad([IDENTITY], 0.0)
     with pytest.raises(ValueError, match=r"t must lie in \[0, 4\]"):
         qe.squad(keys_about_varied_axes(), 4.5)
+
+
+def test_angular_speed_of_nlerp_for_a_half_turn_matches_shoemake():
+    t = np.linspace(0, 1, 100001)
+    speed, middle = qe.angular_speed(qe.nlerp(IDENTITY, HALF_TURN_Z, t), t)
+    mean = np.pi  # 180° over t in [0, 1]
+    assert np.isclose(np.interp(0.5, middle, speed) / mean, 4 / np.pi, rtol=1e-6)
+    assert np.isclose(speed[0] / mean, 2 / np.pi, rtol=1e-3)
+
+
+def test_nlerp_angle_error_for_a_half_turn():
+    t = np.linspace(0, 1, 200001)
+    slerp_angle = np.degrees(qe.angle_between(IDENTITY, qe.slerp(IDENTITY, HALF_TURN_Z, t)))
+    nlerp_angle = np.degrees(qe.angle_between(IDENTITY, qe.nlerp(IDENTITY, HALF_TURN_Z, t)))
+    assert np.isclose(nlerp_angle[50000], 36.87, atol=0.01) and np.isclose(slerp_angle[50000], 45)
+    error = slerp_angle - nlerp_angle
+    worst = np.argmax(error[: len(t) // 2])
+    assert np.isclose(error[worst], 8.149, atol=1e-3) and np.isclose(t[worst], 0.239, atol=1e-3)
+
+
+def test_angle_between_ignores_sign_and_length():
+    q = qe.from_axis_angle([1, 2, 3], 0.7)
+    assert np.isclose(qe.angle_between(IDENTITY, q), 0.7)
+    assert np.isclose(qe.angle_between(-2 * IDENTITY, 3 * q), 0.7)
