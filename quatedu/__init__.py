@@ -68,11 +68,11 @@ IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
 
 __all__ = [
     "IDENTITY",
-    "angle_between",
-    "angular_speed",
     "SEQUENCES",
     "GimbalLockWarning",
     "Quaternion",
+    "angle_between",
+    "angular_speed",
     "conjugate",
     "dot",
     "euler_rate_jacobian",
