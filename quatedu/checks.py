@@ -6,6 +6,8 @@ untried, names the specific mistake when it recognises one, and, where the exerc
 about a rotation, accepts q or −q alike.
 """
 
+import contextlib
+
 import numpy as np
 
 from . import algebra, rotation
@@ -326,11 +328,9 @@ def slerp_from_formula(function):
         return None
     if not callable(function):
         return _say(False, f"give a function of (q0, q1, t); got {function!r}")
-    try:
+    with contextlib.suppress(Exception):  # the learner's code: its errors are reported below
         if function([1.0, 0, 0, 0], [1.0, 0, 0, 0], 0.5) is None:
             return None  # the stub, still `...`: not tried yet
-    except Exception:  # the learner's code: its errors are reported below
-        pass
     rng = np.random.default_rng(6)
     pairs = rng.normal(size=(6, 2, 4))
     pairs /= np.linalg.norm(pairs, axis=-1, keepdims=True)
@@ -338,7 +338,7 @@ def slerp_from_formula(function):
         for t in (0.0, 0.3, 0.5, 1.0):
             try:
                 got = np.asarray(function(q0, q1, t), dtype=float)
-            except Exception as error:  # the learner's code: report, do not crash
+            except Exception as error:  # noqa: BLE001  (the learner's code: report, do not crash)
                 return _say(False, f"your function raised {type(error).__name__}: {error}")
             if got.shape != (4,):
                 return _say(False, f"your function should return one quaternion of shape (4,); got shape {got.shape}")
