@@ -68,6 +68,31 @@ def main(n):
             print(line)
 
 
+def rigid_motion_rows(n):
+    """Moving 10⁶ points by one rotation and translation: matrix Transform vs quaternion."""
+    from quatedu.transforms import Translation
+
+    rng = np.random.default_rng(1)
+    points = rng.normal(size=(n, 3))
+    q = qe.normalize(rng.normal(size=4))
+    move = rng.normal(size=3)
+    transform = Translation(move) * qe.Quaternion(*q)
+    rows = {
+        "Transform.apply (matrix)": lambda: transform.apply(points),
+        "rotate(q, v) + b (quaternion)": lambda: qe.rotate(q, points) + move,
+    }
+    try:
+        from scipy.spatial.transform import RigidTransform
+
+        scipy_motion = RigidTransform.from_components(move, Rotation.from_quat(q, scalar_first=True))
+        rows["SciPy RigidTransform.apply"] = lambda: scipy_motion.apply(points)
+    except ImportError:  # SciPy before 1.16
+        pass
+    print(f"\none rigid motion applied to {n:,} points")
+    for name, function in rows.items():
+        print(f"{name:<32} {best_time(function) * 1e3:8.1f}ms")
+
+
 def _numpy_quaternion_rows(p, q, v):
     try:
         import quaternion  # numpy-quaternion, optional
@@ -82,4 +107,6 @@ def _numpy_quaternion_rows(p, q, v):
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 1_000_000)
+    count = int(sys.argv[1]) if len(sys.argv) > 1 else 1_000_000
+    main(count)
+    rigid_motion_rows(count)

@@ -29,9 +29,9 @@ def _as_array(answer, shape):
 
 
 def _close(a, b, as_rotation):
-    if np.allclose(a, b, atol=TOLERANCE):
+    if np.allclose(a, b, atol=TOLERANCE, equal_nan=True):
         return True
-    return as_rotation and np.allclose(a, -np.asarray(b), atol=TOLERANCE)
+    return as_rotation and np.allclose(a, -np.asarray(b), atol=TOLERANCE, equal_nan=True)
 
 
 def _check(answer, expected, mistakes=(), as_rotation=False, what="your answer"):
@@ -375,4 +375,79 @@ def nlerp_midpoint_speed_ratio(answer):
         [(1.0, "1 is slerp's ratio, at every t; nlerp is faster in the middle."),
          (2 / np.pi, "2/π is the ratio at the ends, where nlerp is slowest.")],
         what="the ratio",
+    )
+
+
+# --- chapter 9: transforms ---------------------------------------------------------------
+
+
+def scale_turn_move(answer):
+    """Where (1, 0) goes under: scale x by 2, then turn 90°, then move by (1, 0)."""
+    return _check(
+        answer,
+        [1.0, 2.0],
+        [([2.0, 1.0], "that moved first and scaled last: the transform is Translation * Rotation2D * Scaling, applied right to left."),
+         ([0.0, 3.0], "that moved before turning: the move comes last, so it is leftmost.")],
+        what="the point",
+    )
+
+
+def normal_after_scaling(answer):
+    """The unit normal of the line y = x after Scaling(2, 1)."""
+    # n = (1, -1)/√2; A = diag(2, 1): A⁻ᵀ n ∝ (0.5, -1), while A n ∝ (2, -1)
+    right = np.array([0.5, -1.0]) / np.linalg.norm([0.5, -1.0])
+    wrong = np.array([2.0, -1.0]) / np.linalg.norm([2.0, -1.0])
+    return _check(
+        answer,
+        right,
+        [(wrong, "you transformed it like a direction; a normal needs the inverse transpose, (A⁻¹)ᵀ n, then normalising.")],
+        what="the normal",
+    )
+
+
+def opengl_translation_index(answer):
+    """In the 16 numbers of ``data()`` (column-major), the index of the x translation."""
+    return _check(answer, 12.0, [(3.0, "3 is where it sits row by row; OpenGL's column-major layout puts it at 12.")], what="the index")
+
+
+# --- chapter 10: numerical drift -----------------------------------------------------------
+
+
+def renormalised(answer):
+    """The drifted quaternion (1.001, 0.002, 0.003, 0.004) brought back to unit length."""
+    drifted = np.array([1.001, 0.002, 0.003, 0.004])
+    return _check(
+        answer,
+        drifted / np.linalg.norm(drifted),
+        [(drifted / np.sum(drifted**2), "you divided by |q|²; renormalising divides by |q|.")],
+        as_rotation=True,
+    )
+
+
+def nearest_rotation_of_drifted(answer):
+    """The rotation nearest to the drifted matrix M of the exercise (by SVD)."""
+    from .drift import gram_schmidt, nearest_rotation
+
+    M = drifted_matrix()
+    return _check(
+        answer,
+        nearest_rotation(M),
+        [(gram_schmidt(M), "that is Gram–Schmidt: a rotation, but it keeps the first column's direction; the nearest one is U Vᵀ from the SVD.")],
+        what="the matrix",
+    )
+
+
+def drifted_matrix():
+    """The drifted matrix of chapter 10's exercise: a rotation plus a small fixed error."""
+    R = rotation.to_matrix(rotation.from_axis_angle([1, 2, 3], 0.8))
+    return R + 1e-3 * np.array([[1.0, -2.0, 0.5], [0.3, 0.0, -1.0], [2.0, 1.0, -0.5]])
+
+
+def half_turn_about_z(answer):
+    """The quaternion of R = diag(−1, −1, 1), a half turn about z."""
+    return _check(
+        answer,
+        [0.0, 0.0, 0.0, 1.0],
+        [([np.nan] * 4, "NaN: that is the naive trace formula dividing by w = 0; choose the largest of 4w², 4x², 4y², 4z².")],
+        as_rotation=True,
     )

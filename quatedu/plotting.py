@@ -495,3 +495,102 @@ def draw_squad_speed(keys, samples_per_segment=200):
     ax.set_ylim(bottom=0)
     ax.legend()
     return fig
+
+
+# --- chapter 9: transforms ------------------------------------------------------------------
+
+#: The orders in which the composition demo can combine T, R and S.
+COMPOSITION_ORDERS = ("T R S", "T S R", "R T S", "R S T", "S T R", "S R T")
+
+
+def _composed(order, angle_degrees, move_x, scale_x):
+    from .transforms import Rotation2D, Scaling, Transform, Translation
+
+    parts = {"T": Translation(move_x, 0.0), "R": Rotation2D(np.deg2rad(angle_degrees)), "S": Scaling(scale_x, 1.0)}
+    transform = Transform(dim=2)
+    for name in order.split():
+        transform = transform * parts[name]
+    return transform
+
+
+def draw_composition(order, angle_degrees, move_x, scale_x):
+    """The letter F under T·R·S multiplied in the chosen order (the right-hand factor acts first).
+
+    T moves by (move_x, 0), R turns by angle_degrees, S stretches x by scale_x.
+    """
+    transform = _composed(order, angle_degrees, move_x, scale_x)
+    moved = transform.apply(LETTER_F)
+    fig, ax = plt.subplots(figsize=(6, 5))
+    ax.fill(*LETTER_F.T, color="0.8", label="before")
+    ax.fill(*moved.T, color="tab:blue", alpha=0.8, label=f"after {' · '.join(order.split())}")
+    ax.plot(0, 0, "k+", ms=12)
+    ax.set(xlim=(-4, 4), ylim=(-3.5, 3.5), aspect="equal", title=f"{' · '.join(order.split())}: {order.split()[-1]} acts first")
+    ax.legend(loc="lower left")
+    return fig
+
+
+def draw_normals(scale_x=3.0, scale_y=1.0, turn_degrees=20.0):
+    """A hexagon with its edge normals, after a non-uniform scaling and a turn.
+
+    Red: the normals transformed like directions (wrong: no longer perpendicular).
+    Green: transformed by the inverse transpose (right).
+    """
+    from .transforms import Rotation2D, Scaling
+
+    transform = Rotation2D(np.deg2rad(turn_degrees)) * Scaling(scale_x, scale_y)
+    corners = np.column_stack([np.cos(np.arange(7) * np.pi / 3), np.sin(np.arange(7) * np.pi / 3)])
+    midpoints = (corners[:-1] + corners[1:]) / 2
+    normals = midpoints / np.linalg.norm(midpoints, axis=1, keepdims=True)
+    moved_corners, moved_midpoints = transform.apply(corners), transform.apply(midpoints)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.fill(*moved_corners.T, color="0.88")
+    for normals_moved, colour, name in (
+        (transform.apply_to_direction(normals), "tab:red", "as directions (wrong)"),
+        (transform.apply_to_normal(normals), "tab:green", "inverse transpose (right)"),
+    ):
+        unit = normals_moved / np.linalg.norm(normals_moved, axis=1, keepdims=True)
+        ax.quiver(*moved_midpoints.T, *unit.T, color=colour, angles="xy", scale_units="xy", scale=1.6, label=name)
+    ax.set(aspect="equal", xlim=(-3.6, 3.6), ylim=(-2.2, 2.2), title=f"normals after scaling ({scale_x:g}, {scale_y:g}) and a {turn_degrees:g}° turn")
+    ax.legend(loc="lower left")
+    return fig
+
+
+# --- chapter 10: numerical drift --------------------------------------------------------------
+
+
+def draw_errors(curves, xlabel, ylabel, title):
+    """Error curves on log–log axes: ``curves`` maps a label to (x, error)."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for label, (x, error) in curves.items():
+        ax.loglog(x, np.maximum(np.abs(error), 1e-18), label=label)
+    ax.set(xlabel=xlabel, ylabel=ylabel, title=title)
+    ax.legend()
+    return fig
+
+
+def half_turn_errors(angles_degrees):
+    """|q − q_true| for the naive trace formula and for Shepperd's, at turns about (1, 2, 2)/3."""
+    from .drift import naive_from_matrix
+
+    axis = np.array([1.0, 2.0, 2.0]) / 3
+    truth = rotation.from_axis_angle(axis, np.deg2rad(np.asarray(angles_degrees, float)))
+    matrices = rotation.to_matrix(truth)
+    naive = naive_from_matrix(matrices)
+    shepperd = rotation.from_matrix(matrices)
+    return (np.linalg.norm(naive - truth, axis=-1), np.linalg.norm(shepperd - truth, axis=-1))
+
+
+def draw_near_half_turn(angle_degrees):
+    """Matrix → quaternion error against the turn angle, naive formula versus Shepperd's."""
+    angles = 180 - np.logspace(-8, 2, 300)
+    naive, shepperd = half_turn_errors(angles)
+    naive_here, shepperd_here = half_turn_errors(np.array([angle_degrees]))
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.loglog(180 - angles, np.maximum(naive, 1e-17), color="tab:red", label="naive: w = ½√(1 + tr R)")
+    ax.loglog(180 - angles, np.maximum(shepperd, 1e-17), color="tab:blue", label="Shepperd: the largest of 4w², 4x², 4y², 4z²")
+    ax.plot([max(180 - angle_degrees, 1e-8)], [max(naive_here[0], 1e-17)], "o", color="tab:red")
+    ax.plot([max(180 - angle_degrees, 1e-8)], [max(shepperd_here[0], 1e-17)], "o", color="tab:blue")
+    ax.invert_xaxis()
+    ax.set(xlabel="180° − angle (degrees)", ylabel="|q − q_true|", title=f"{angle_degrees:.6g}°: naive {naive_here[0]:.1e}, Shepperd {shepperd_here[0]:.1e}")
+    ax.legend(loc="upper left")
+    return fig

@@ -107,7 +107,7 @@ class Quaternion:
     def _coerce(other):
         if isinstance(other, Quaternion):
             return other
-        if isinstance(other, numbers.Real) or is_symbolic(other) and np.ndim(other) == 0:
+        if isinstance(other, numbers.Real) or _is_sympy_scalar(other):
             return Quaternion(other)
         return NotImplemented
 
@@ -198,6 +198,12 @@ class Quaternion:
         """The Euler angles in the convention ``seq``."""
         return euler.to_euler(self.components, seq, degrees)
 
+    def slerp(self, t, other):
+        """Eigen's ``q.slerp(t, other)``: the short great-circle arc from this rotation to ``other``."""
+        from . import interpolate
+
+        return Quaternion.from_array(interpolate.slerp(self.components.astype(float), np.asarray(other, float), t))
+
     def isclose(self, other, atol=1e-12, as_rotation=False):
         """Numerically equal; with ``as_rotation=True``, q and −q count as equal."""
         other = self._coerce(other)
@@ -212,6 +218,12 @@ class Quaternion:
         import sympy
 
         return "$" + _written(self.components, sympy.latex) + "$"
+
+
+def _is_sympy_scalar(value):
+    import sympy
+
+    return isinstance(value, sympy.Basic)
 
 
 def _written(components, show):

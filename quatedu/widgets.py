@@ -5,8 +5,8 @@ widget calls the function on every change; ``sample_calls`` lists calls with eac
 control at its default and its extremes, which the tests and benchmarks/widgets.py
 make headlessly.
 
->>> sorted(DEMOS)[:3]
-['complex_rotation', 'euler_explorer', 'gimbal']
+>>> "rotation" in DEMOS and callable(DEMOS["rotation"].draw)
+True
 """
 
 from collections.abc import Callable
@@ -123,6 +123,23 @@ def _interpolation_controls():
     }
 
 
+def _composition_controls():
+    import ipywidgets
+
+    return {
+        "order": ipywidgets.Dropdown(options=list(plotting.COMPOSITION_ORDERS), value="T R S", description="order"),
+        "angle_degrees": _slider(60.0, -180.0, 180.0, 5.0, "R: turn (°)"),
+        "move_x": _slider(1.5, -2.0, 2.0, 0.1, "T: move x"),
+        "scale_x": _slider(2.0, 0.25, 3.0, 0.05, "S: stretch x"),
+    }
+
+
+def _half_turn_controls():
+    import ipywidgets
+
+    return {"angle_degrees": ipywidgets.Dropdown(options=[90.0, 170.0, 179.0, 179.9, 179.99, 179.999, 179.9999, 180.0], value=179.99, description="angle (°)")}
+
+
 DEMOS = {
     "complex_rotation": Demo(plotting.draw_complex_rotation, _complex_rotation_controls),
     "product": Demo(plotting.draw_product, _product_controls),
@@ -131,6 +148,8 @@ DEMOS = {
     "gimbal": Demo(plotting.draw_gimbal, _gimbal_controls),
     "local_turns": Demo(plotting.draw_local_turns, _local_turn_controls),
     "interpolation": Demo(plotting.draw_interpolation, _interpolation_controls),
+    "composition": Demo(plotting.draw_composition, _composition_controls),
+    "near_half_turn": Demo(plotting.draw_near_half_turn, _half_turn_controls),
 }
 
 
@@ -167,3 +186,13 @@ def local_turns():
 def interpolation():
     """Chapter 6: lerp, nlerp and slerp between two orientations, with a t slider."""
     return DEMOS["interpolation"].widget()
+
+
+def composition():
+    """Chapter 9: T, R and S composed in a chosen order, on the letter F."""
+    return DEMOS["composition"].widget()
+
+
+def near_half_turn():
+    """Chapter 10: matrix to quaternion near 180°, the naive formula against Shepperd's."""
+    return DEMOS["near_half_turn"].widget()

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import quatedu as qe
-from quatedu import checks
+from quatedu import checks, drift
 
 D = np.deg2rad
 QX, QZ = qe.from_axis_angle([1, 0, 0], D(90)), qe.from_axis_angle([0, 0, 1], D(90))
@@ -44,6 +44,15 @@ CASES = [
     (checks.short_way_midpoint, qe.from_axis_angle([0, 0, 1], D(10.5)), True,
      qe.slerp([1, 0, 0, 0], -qe.from_axis_angle([0, 0, 1], D(21)), 0.5, shortest=False), "long way"),
     (checks.nlerp_midpoint_speed_ratio, 4 / np.pi, False, 1.0, "slerp's ratio"),
+    (checks.scale_turn_move, [1, 2], False, [2, 1], "applied right to left"),
+    (checks.normal_after_scaling, np.array([0.5, -1]) / np.linalg.norm([0.5, -1]), False,
+     np.array([2, -1]) / np.linalg.norm([2, -1]), "inverse transpose"),
+    (checks.opengl_translation_index, 12, False, 3, "column-major"),
+    (checks.renormalised, qe.normalize([1.001, 0.002, 0.003, 0.004]), True,
+     np.array([1.001, 0.002, 0.003, 0.004]) / np.sum(np.square([1.001, 0.002, 0.003, 0.004])), "|q|²"),
+    (checks.nearest_rotation_of_drifted, drift.nearest_rotation(checks.drifted_matrix()), False,
+     drift.gram_schmidt(checks.drifted_matrix()), "Gram–Schmidt"),
+    (checks.half_turn_about_z, [0, 0, 0, 1], True, [np.nan] * 4, "naive trace formula"),
 ]
 IDS = [case[0].__name__ for case in CASES]
 

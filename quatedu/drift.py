@@ -1,0 +1,95 @@
+"""Numerical drift: composing many small rotations one product at a time, and repairing it.
+
+A long chain of products cannot be vectorised without changing its rounding, so these
+loops run step by step, in plain Python floats (float64) or numpy float32 scalars.
+Each keeps its step count honest: ``count`` products, recorded every ``record_every``.
+"""
+
+import numpy as np
+
+
+def repeat_quaternion(step, count, dtype=np.float64, record_every=1000, renormalise=None):
+    """Compose q ← q · step, ``count`` times from the identity; return (steps, |q| − 1).
+
+    ``renormalise`` may be None (never), an integer N (divide by |q| every N steps), or
+    a float tolerance (divide only when | |q|² − 1 | exceeds it, as the source tutorial
+    does, with 1e-5).
+    """
+    as_type = np.float32 if dtype == np.float32 else float
+    dw, dx, dy, dz = (as_type(c) for c in step)
+    w, x, y, z = as_type(1), as_type(0), as_type(0), as_type(0)
+    steps, errors, renormalised = [], [], 0
+    for n in range(1, count + 1):
+        w, x, y, z = (
+            w * dw - x * dx - y * dy - z * dz,
+            w * dx + x * dw + y * dz - z * dy,
+            w * dy - x * dz + y * dw + z * dx,
+            w * dz + x * dy - y * dx + z * dw,
+        )
+        if renormalise is not None:
+            length2 = w * w + x * x + y * y + z * z
+            due = n % renormalise == 0 if isinstance(renormalise, int) else abs(length2 - 1) > renormalise
+            if due:
+                length = as_type(np.sqrt(length2))
+                w, x, y, z = w / length, x / length, y / length, z / length
+                renormalised += 1
+        if n % record_every == 0:
+            steps.append(n)
+            errors.append(float(np.sqrt(float(w) ** 2 + float(x) ** 2 + float(y) ** 2 + float(z) ** 2)) - 1)
+    return np.array(steps), np.array(errors), renormalised
+
+
+def repeat_matrix(step, count, dtype=np.float64, record_every=1000):
+    """Compose R ← R · step, ``count`` times from the identity; return (steps, |RᵀR − I|) and R."""
+    as_type = np.float32 if dtype == np.float32 else float
+    (A, B, C), (D, E, F), (G, H, I) = [[as_type(v) for v in row] for row in np.asarray(step)]
+    one, zero = as_type(1), as_type(0)
+    a, b, c, d, e, f, g, h, i = one, zero, zero, zero, one, zero, zero, zero, one
+    steps, errors = [], []
+    for n in range(1, count + 1):
+        a, b, c, d, e, f, g, h, i = (
+            a * A + b * D + c * G, a * B + b * E + c * H, a * C + b * F + c * I,
+            d * A + e * D + f * G, d * B + e * E + f * H, d * C + e * F + f * I,
+            g * A + h * D + i * G, g * B + h * E + i * H, g * C + h * F + i * I,
+        )  # fmt: skip
+        if n % record_every == 0:
+            R = np.array([[a, b, c], [d, e, f], [g, h, i]], dtype=float)
+            steps.append(n)
+            errors.append(orthogonality_error(R))
+    return np.array(steps), np.array(errors), np.array([[a, b, c], [d, e, f], [g, h, i]], dtype=float)
+
+
+def orthogonality_error(R):
+    """|RᵀR − I| (Frobenius): zero for a rotation matrix."""
+    R = np.asarray(R, float)
+    return float(np.linalg.norm(R.T @ R - np.eye(3)))
+
+
+def gram_schmidt(R):
+    """Re-orthonormalise the columns of R in order: keep the first column's direction exactly."""
+    R = np.asarray(R, float)
+    first = R[:, 0] / np.linalg.norm(R[:, 0])
+    second = R[:, 1] - (R[:, 1] @ first) * first
+    second /= np.linalg.norm(second)
+    return np.column_stack([first, second, np.cross(first, second)])
+
+
+def nearest_rotation(R):
+    """The rotation closest to R (Frobenius norm): U Vᵀ from the SVD R = U Σ Vᵀ."""
+    U, _, Vt = np.linalg.svd(np.asarray(R, float))
+    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt))])
+    return U @ D @ Vt
+
+
+def naive_from_matrix(R):
+    """The textbook trace formula, w = ½√(1 + tr R), x = (R₂₁ − R₁₂)/(4w), …: fails near 180°.
+
+    Kept to show why quatedu uses Shepperd's method: at w → 0 it divides by almost zero.
+    """
+    R = np.asarray(R, float)
+    w = 0.5 * np.sqrt(np.maximum(1 + np.trace(R, axis1=-2, axis2=-1), 0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.stack(
+            [w, (R[..., 2, 1] - R[..., 1, 2]) / (4 * w), (R[..., 0, 2] - R[..., 2, 0]) / (4 * w), (R[..., 1, 0] - R[..., 0, 1]) / (4 * w)],
+            axis=-1,
+        )
