@@ -9,6 +9,7 @@ dependencies:
   - matplotlib>=3.7
   - ipywidgets>=8
   - jupyterlab>=4
+  - voila>=0.5
   - pytest>=7
   - nbval>=0.11
   - hypothesis>=6
@@ -17,6 +18,7 @@ dependencies:
   - pyyaml>=6
   - ipykernel>=6
   - tomli>=2
+  - playwright>=1.40
   - pip
   - pip:
       - -e .

@@ -156,3 +156,10 @@ def test_mixed_dimensions_and_ambiguous_arrays_are_refused():
     with pytest.raises(ValueError, match="ambiguous"):
         Transform(np.eye(3))
     assert Transform(np.eye(3), dim=3).dim == 3 and Transform(np.eye(3), dim=2).dim == 2
+
+
+def test_quaternion_slerp_is_eigens_q_slerp():
+    a = Quaternion.from_axis_angle([0, 0, 1], 0.2)
+    b = Quaternion.from_axis_angle([0, 0, 1], 1.0)
+    assert a.slerp(0.5, b).isclose(Quaternion.from_axis_angle([0, 0, 1], 0.6))
+    assert slerp(0.5, a, b).isclose(a.slerp(0.5, b))
