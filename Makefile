@@ -6,7 +6,7 @@ INSTALLED := $(VENV)/.installed
 # jupyter refuses to run as root unless told; CI runs as root.
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test benchmark strip clean
+.PHONY: lab test demo site benchmark strip clean
 
 $(INSTALLED): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -20,12 +20,16 @@ lab: $(INSTALLED)
 test: $(INSTALLED)
 	$(BIN)/python -m pytest
 
+# Presenter mode: one page per chapter's demo, code hidden, large type (Voilà on 127.0.0.1).
+demo: $(INSTALLED)
+	$(BIN)/voila --Voila.ip=127.0.0.1 --port=8866 demos
+
 benchmark: $(INSTALLED)
 	$(BIN)/python benchmarks/core.py
 	$(BIN)/python benchmarks/widgets.py
 
 strip: $(INSTALLED)
-	$(BIN)/nbstripout --keep-id notebooks/*.ipynb
+	$(BIN)/nbstripout --keep-id notebooks/*.ipynb demos/*.ipynb
 
 clean:
 	rm -rf $(VENV) site

@@ -196,3 +196,28 @@ def composition():
 def near_half_turn():
     """Chapter 10: matrix to quaternion near 180°, the naive formula against Shepperd's."""
     return DEMOS["near_half_turn"].widget()
+
+
+#: Larger type and wider controls for a projector (presenter mode, ``make demo``).
+PRESENTER_CSS = """
+<style>
+  :root {
+    --jp-widgets-font-size: 20px;
+    --jp-widgets-inline-width: 700px;
+    --jp-widgets-inline-label-width: 200px;
+    --jp-widgets-inline-height: 40px;
+    --jp-content-font-size1: 22px;
+  }
+  body, .jp-RenderedHTMLCommon, .jp-RenderedMarkdown { font-size: 22px !important; }
+  .jp-RenderedHTMLCommon h1 { font-size: 40px !important; }
+</style>
+"""
+
+
+def presenter_mode():
+    """Big fonts for a projector: larger figure text, and CSS for the page and the controls."""
+    import matplotlib
+    from IPython.display import HTML
+
+    matplotlib.rcParams.update({"font.size": 15, "axes.titlesize": 16, "figure.dpi": 110})
+    return HTML(PRESENTER_CSS)

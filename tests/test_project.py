@@ -14,7 +14,7 @@ except ModuleNotFoundError:  # Python 3.10
     import tomli as tomllib
 
 ROOT = Path(__file__).resolve().parent.parent
-NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb")) + sorted((ROOT / "demos").glob("*.ipynb"))
 # conda-forge names that differ from PyPI's
 CONDA_TO_PYPI: dict[str, str] = {}  # none differ today; add pairs here when one does
 

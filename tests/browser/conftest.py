@@ -145,7 +145,7 @@ def voila(browser, tmp_path_factory):
     port = free_port()
     command = [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
                str(ROOT / "demos")]
-    server = Server(command, env, port, "", "/voila/tree")
+    server = Server(command, env, port, "", "/")  # the index; a demo page would run its notebook
     yield server
     server.stop()
 

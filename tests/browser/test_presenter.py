@@ -1,0 +1,34 @@
+"""Presenter mode (make demo): Voilà's index lists every demo, and a demo page responds."""
+
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+DEMOS = sorted(p.name for p in (ROOT / "demos").glob("*.ipynb"))
+
+
+def test_index_lists_every_demo(page, voila, screenshots):
+    page.goto(f"{voila.base}/")
+    page.get_by_text(DEMOS[0]).wait_for(timeout=60_000)  # the list is drawn by the page's script
+    page.screenshot(path=str(screenshots / "presenter-index.png"))
+    listed = page.inner_text("body")
+    for name in DEMOS:
+        assert name in listed, f"the index does not list {name}"
+
+
+def test_a_demo_page_hides_the_code_and_its_slider_redraws(page, voila, screenshots):
+    page.goto(f"{voila.base}/voila/render/01-complex-numbers.ipynb", timeout=120_000)
+    slider = page.locator(".widget-slider .noUi-handle").first
+    slider.wait_for(timeout=120_000)
+    image = page.locator(".widget-output img").first
+    image.wait_for(timeout=60_000)
+    assert "widgets.complex_rotation()" not in page.inner_text("body")  # code hidden
+    before = image.get_attribute("src")
+    slider.focus()
+    for _ in range(3):
+        page.keyboard.press("ArrowRight")
+    page.wait_for_function(
+        "before => { const img = document.querySelector('.widget-output img'); return img && img.src !== before; }",
+        arg=before,
+        timeout=60_000,
+    )
+    page.screenshot(path=str(screenshots / "presenter-01.png"))
