@@ -20,6 +20,10 @@ lab: $(INSTALLED)
 test: $(INSTALLED)
 	$(BIN)/python -m pytest
 
+# Static site: every chapter executed to HTML in site/, readable offline (npm fetches assets once).
+site: $(INSTALLED)
+	$(BIN)/python docs/build_site.py site
+
 # Presenter mode: one page per chapter's demo, code hidden, large type (Voilà on 127.0.0.1).
 demo: $(INSTALLED)
 	$(BIN)/voila --Voila.ip=127.0.0.1 --port=8866 demos
@@ -32,4 +36,4 @@ strip: $(INSTALLED)
 	$(BIN)/nbstripout --keep-id notebooks/*.ipynb demos/*.ipynb
 
 clean:
-	rm -rf $(VENV) site
+	rm -rf $(VENV) site .site-cache

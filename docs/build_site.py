@@ -1,0 +1,117 @@
+"""Build the static site: every chapter executed and exported to HTML, readable offline.
+
+    python docs/build_site.py [OUTPUT]        (default: site/)
+
+Each notebook in notebooks/ is executed in a fresh kernel and exported with nbconvert,
+outputs, animations and widget state included. nbconvert's pages load require.js, the
+widget renderer, MathJax and Font Awesome from CDNs; this script brings those four
+from the npm registry once (cached in .site-cache/) and points the pages at copies in
+OUTPUT/static/, so that no page needs the network. An index.html lists the chapters.
+"""
+
+import html
+import json
+import re
+import shutil
+import subprocess
+import sys
+import tarfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+CACHE = ROOT / ".site-cache"
+#: npm package, the folder it becomes under static/
+ASSETS = {
+    "@jupyter-widgets/html-manager@1.0.15": "html-manager",
+    "requirejs@2.3.8": "requirejs",
+    "mathjax@2.7.9": "mathjax",
+    "font-awesome@4.7.0": "font-awesome",
+}
+EXPORT_OPTIONS = [
+    "--HTMLExporter.require_js_url=static/requirejs/require.js",
+    "--HTMLExporter.widget_renderer_url=static/html-manager/dist/embed-amd.js",
+    "--HTMLExporter.mathjax_url=static/mathjax/MathJax.js?config=TeX-AMS_CHTML-full,Safe",
+]
+#: No cell of the course takes more than a few seconds; longer means the execution hung.
+CELL_TIMEOUT_SECONDS = 90
+FONT_AWESOME_CDN = re.compile(r"https://[^\"']*font-awesome[^\"']*/css/font-awesome(\.min)?\.css")
+
+
+def fetch_assets(static):
+    """Unpack the four front-end packages into ``static``, downloading them once with npm."""
+    CACHE.mkdir(exist_ok=True)
+    npm = shutil.which("npm")
+    for package, folder in ASSETS.items():
+        tarball = CACHE / (package.lstrip("@").replace("/", "-").replace("@", "-") + ".tgz")
+        if not tarball.exists():
+            if npm is None:
+                raise RuntimeError(f"npm is needed once to fetch {package} (apt-get install npm)")
+            subprocess.run([npm, "pack", package, "--pack-destination", str(CACHE), "--silent"], check=True, cwd=CACHE)
+        target = static / folder
+        if target.exists():
+            continue
+        with tarfile.open(tarball) as archive:
+            archive.extractall(static / ".unpack", filter="data")
+        (static / ".unpack" / "package").rename(target)
+    shutil.rmtree(static / ".unpack", ignore_errors=True)
+
+
+def export(notebook, output, attempts=2):
+    """Execute and export one chapter; a hung execution (nbclient's cell timeout) is tried once more."""
+    for attempt in range(attempts):
+        result = _nbconvert(notebook, output)
+        if result.returncode == 0 or "CellTimeoutError" not in result.stderr or attempt + 1 == attempts:
+            break
+        print(f"{notebook.name}: the execution hung; trying once more", file=sys.stderr)
+    if result.returncode != 0:
+        raise RuntimeError(f"executing {notebook.name} failed:\n{result.stderr[-3000:]}")
+    page = output / (notebook.stem + ".html")
+    text = FONT_AWESOME_CDN.sub("static/font-awesome/css/font-awesome.min.css", page.read_text())
+    page.write_text(text)
+    return page
+
+
+def _nbconvert(notebook, output):
+    return subprocess.run(
+        [sys.executable, "-m", "jupyter", "nbconvert", "--to", "html", "--execute",
+         f"--ExecutePreprocessor.timeout={CELL_TIMEOUT_SECONDS}", f"--output-dir={output}", *EXPORT_OPTIONS, str(notebook)],
+        capture_output=True, text=True,
+    )  # fmt: skip
+
+
+def title_of(notebook):
+    for cell in json.loads(notebook.read_text())["cells"]:
+        if cell["cell_type"] == "markdown":
+            first = "".join(cell["source"]).splitlines()[0]
+            return first.lstrip("# ").strip()
+    return notebook.stem
+
+
+def write_index(notebooks, output):
+    items = "\n".join(
+        f'    <li><a href="{html.escape(n.stem)}.html">{html.escape(title_of(n))}</a></li>' for n in notebooks
+    )
+    (output / "index.html").write_text(
+        "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>quatedu: quaternions and 3D rotation</title>\n"
+        "<style>body { font-family: sans-serif; max-width: 40em; margin: 3em auto; font-size: 1.2em; } li { margin: 0.4em 0; }</style>\n"
+        "</head><body>\n<h1>quatedu: quaternions and 3D rotation</h1>\n"
+        "<p>Every chapter, executed, with its figures and animations. To move the sliders, run the course: <code>make lab</code>.</p>\n"
+        f"<ol start='0'>\n{items}\n</ol>\n</body></html>\n"
+    )
+
+
+def build(output=ROOT / "site"):
+    output = Path(output)
+    output.mkdir(parents=True, exist_ok=True)
+    fetch_assets(output / "static")
+    notebooks = sorted((ROOT / "notebooks").glob("*.ipynb"))
+    pages = [export(notebook, output) for notebook in notebooks]  # one kernel at a time: no port races
+    write_index(notebooks, output)
+    return pages
+
+
+if __name__ == "__main__":
+    target = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "site"
+    for page in build(target):
+        print(page.relative_to(target.parent) if target.parent in page.parents else page)
+    print(f"open {target / 'index.html'}")

@@ -1,0 +1,57 @@
+"""The static site in a real browser with every request outside the site refused."""
+
+import functools
+import http.server
+import threading
+
+import pytest
+from conftest import free_port
+
+
+@pytest.fixture(scope="module")
+def site_server(built_site):
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(built_site))
+    handler.log_message = lambda *args: None
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", free_port()), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    yield f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+
+
+def offline(page, base):
+    """Refuse every request that does not go to the site; return the list of refused URLs."""
+    refused = []
+
+    def route(request_route):
+        url = request_route.request.url
+        if url.startswith(base) or url.startswith("data:"):
+            request_route.continue_()
+        else:
+            refused.append(url)
+            request_route.abort()
+
+    page.route("**/*", route)
+    return refused
+
+
+@pytest.mark.parametrize("chapter", ["05-gimbal-lock", "06-interpolation"])
+def test_math_and_animation_controls_render_offline(page, site_server, screenshots, chapter):
+    refused = offline(page, site_server)
+    page.goto(f"{site_server}/{chapter}.html")
+    page.wait_for_selector(".MathJax_CHTML, mjx-container", timeout=60_000)  # MathJax typeset the formulas
+    controls = page.locator(".anim-controls").first
+    controls.wait_for(timeout=30_000)
+    assert page.evaluate("document.fonts.check('14px FontAwesome')"), "the animation icons' font did not load"
+    image = page.locator(".animation img").first
+    before = image.get_attribute("src")
+    page.locator(".animation button[title='Next frame']").first.click()
+    assert image.get_attribute("src") != before, "the animation does not advance without a kernel"
+    assert refused == [], f"the page asked the network for {refused}"
+    page.screenshot(path=str(screenshots / f"site-{chapter}.png"))
+
+
+def test_embedded_widgets_render_offline(page, site_server):
+    refused = offline(page, site_server)
+    page.goto(f"{site_server}/01-complex-numbers-and-2d-rotation.html")
+    page.wait_for_selector(".widget-slider", timeout=60_000)
+    assert refused == [], f"the page asked the network for {refused}"
