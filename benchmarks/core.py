@@ -68,6 +68,17 @@ def main(n):
             print(line)
 
 
+def interpolation_rows(n):
+    """nlerp against slerp on the same batch: what chapter 6's "the cost" quotes."""
+    rng = np.random.default_rng(2)
+    q0, q1 = qe.normalize(rng.normal(size=(2, n, 4)))
+    t = rng.uniform(0, 1, n)
+    nlerp_time = best_time(lambda: qe.nlerp(q0, q1, t))
+    slerp_time = best_time(lambda: qe.slerp(q0, q1, t))
+    print(f"\ninterpolating {n:,} pairs: nlerp {nlerp_time * 1e3:.1f}ms, slerp {slerp_time * 1e3:.1f}ms "
+          f"(slerp / nlerp = {slerp_time / nlerp_time:.2f})")
+
+
 def rigid_motion_rows(n):
     """Moving 10⁶ points by one rotation and translation: matrix Transform vs quaternion."""
     from quatedu.transforms import Translation
@@ -109,4 +120,5 @@ def _numpy_quaternion_rows(p, q, v):
 if __name__ == "__main__":
     count = int(sys.argv[1]) if len(sys.argv) > 1 else 1_000_000
     main(count)
+    interpolation_rows(count)
     rigid_motion_rows(count)

@@ -69,7 +69,21 @@ def nlerp(q0, q1, t, shortest=True):
     """
     q0, q1, t = _pair_and_t(q0, q1, t)
     q0, q1 = _unit(q0), _unit(q1)
-    return normalize(lerp(q0, _shortest(q0, q1, shortest), t[..., 0]))
+    return _normalised_chord(q0, q1, t, shortest=shortest)
+
+
+@blockwise(1, 1, 1)
+def _normalised_chord(q0, q1, t, shortest):
+    if shortest:
+        q1 = _shortest(q0, q1, shortest)
+    chord = (1 - t) * q0 + t * q1
+    length = np.sqrt(dot(chord, chord))
+    if not np.all(length > 0):
+        raise ValueError(
+            "nlerp met the zero quaternion: from q to -q (shortest=False) the chord passes "
+            "through 0, which has no direction; use slerp, or shortest=True"
+        )
+    return chord / length[..., None]
 
 
 def slerp(q0, q1, t, shortest=True):

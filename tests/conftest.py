@@ -1,28 +1,24 @@
-"""Named special quaternions and shared strategies for the tests."""
+"""Fixtures shared by the tests: a seeded generator, the static site built once, and the
+real-browser fixtures of tests/browser/.
+
+The browser fixtures drive Debian's chromium with Playwright against a JupyterLab server
+and a Voilà server. Servers run on 127.0.0.1 with a free port and a random token, with
+every Jupyter directory in a temporary folder (nothing is written to the user's home),
+and are stopped by their own process at the end (SIGTERM, then SIGKILL). Without
+chromium (or Playwright) the browser tests are skipped, with one line saying how to
+enable them; with CI=true a missing browser is a failure instead.
+"""
+
+import os
+import secrets
+import shutil
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import strategies as st
-from scipy.spatial.transform import Rotation
-
-import quatedu as qe
-
-SEED = 20261212
-
-IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
-HALF_TURN_X = np.array([0.0, 1.0, 0.0, 0.0])  # w = 0: a 180° turn
-QUARTER_TURN_Z = np.array([np.cos(np.pi / 4), 0.0, 0.0, np.sin(np.pi / 4)])
-THIRD_TURN_DIAGONAL = np.array([0.5, 0.5, 0.5, 0.5])  # 120° about (1, 1, 1): x -> y -> z
-TINY_TURN_Y = np.array([np.cos(5e-9), 0.0, np.sin(5e-9), 0.0])  # 1e-8 rad
-
-SPECIAL = {
-    "identity": IDENTITY,
-    "half_turn_x": HALF_TURN_X,
-    "quarter_turn_z": QUARTER_TURN_Z,
-    "third_turn_diagonal": THIRD_TURN_DIAGONAL,
-    "tiny_turn_y": TINY_TURN_Y,
-    "half_turn_diagonal_xy": np.array([0.0, np.sqrt(0.5), np.sqrt(0.5), 0.0]),
-}
+from named_quaternions import SEED
+from servers import ROOT, Server, free_port, jupyter_environment, root_flag
 
 
 @pytest.fixture
@@ -30,38 +26,12 @@ def rng():
     return np.random.default_rng(SEED)
 
 
-def random_quaternions(rng, n, unit=True):
-    q = rng.normal(size=(n, 4))
-    return q / np.linalg.norm(q, axis=-1, keepdims=True) if unit else q
-
-
-def scipy_rotation(q):
-    """SciPy's Rotation of our scalar-first quaternions: the boundary says so."""
-    return Rotation.from_quat(np.asarray(q), scalar_first=True)
-
-
-def same_rotation(p, q, atol=1e-10):
-    """True when p and q are equal or opposite (q and -q are one rotation), row by row."""
-    p, q = np.asarray(p), np.asarray(q)
-    return bool(np.all(np.minimum(np.abs(p - q).max(-1), np.abs(p + q).max(-1)) <= atol))
-
-
-finite = st.floats(-10, 10, allow_nan=False, allow_infinity=False)
-quaternion_components = st.tuples(finite, finite, finite, finite)
-unit_quaternions = quaternion_components.filter(
-    lambda c: np.linalg.norm(c) > 1e-3
-).map(lambda c: qe.normalize(c))
-
-
 @pytest.fixture(scope="session")
 def built_site(tmp_path_factory):
     """The static site (docs/build_site.py), built once per test run into a temporary folder."""
     import importlib.util
-    import os
-    import shutil
-    from pathlib import Path
 
-    root = Path(__file__).resolve().parent.parent
+    root = ROOT
     cached = (root / ".site-cache").exists() and len(list((root / ".site-cache").glob("*.tgz"))) == 4
     if shutil.which("npm") is None and not cached:
         message = "the static site needs npm once, to fetch MathJax and the widget renderer (apt-get install npm)"
@@ -74,3 +44,78 @@ def built_site(tmp_path_factory):
     output = tmp_path_factory.mktemp("site")
     build_site.build(output)
     return output
+
+
+# --- the browser -------------------------------------------------------------------------
+
+SCREENSHOTS = Path(__file__).resolve().parent / "browser" / "screenshots"
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+ENABLE = "install Debian's chromium (apt-get install chromium) to run the browser tests"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--disable-background-networking",
+                 "--disable-component-update", "--no-first-run"]
+
+
+def _browser_missing():
+    if not Path(CHROMIUM).exists():
+        return f"no chromium at {CHROMIUM}"
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        return "Playwright is not installed (pip install playwright)"
+    return None
+
+
+@pytest.fixture(scope="session")
+def browser():
+    missing = _browser_missing()
+    if missing:
+        if os.environ.get("CI") == "true":
+            pytest.fail(f"CI needs the browser tests, but {missing}: {ENABLE}")
+        pytest.skip(f"{missing}: {ENABLE}")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        chromium = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+        yield chromium
+        chromium.close()
+
+
+@pytest.fixture
+def page(browser):
+    context = browser.new_context(viewport={"width": 1400, "height": 1000})
+    page = context.new_page()
+    yield page
+    context.close()
+
+
+@pytest.fixture(scope="session")
+def lab(browser, tmp_path_factory):
+    """JupyterLab on 127.0.0.1, serving the repository, with the app exposed to the page."""
+    env = jupyter_environment(tmp_path_factory.mktemp("jupyter"))
+    port, token = free_port(), secrets.token_hex(16)
+    command = [
+        sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
+        f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={ROOT}", "--LabApp.expose_app_in_browser=True",
+        *root_flag(),
+    ]
+    server = Server(command, env, port, token, f"/api/status?token={token}")
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="session")
+def voila(browser, tmp_path_factory):
+    """Voilà serving the presenter demos (``make demo``'s server), on 127.0.0.1."""
+    env = jupyter_environment(tmp_path_factory.mktemp("voila"))
+    port = free_port()
+    command = [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
+               str(ROOT / "demos")]
+    server = Server(command, env, port, "", "/")  # the index; a demo page would run its notebook
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="session")
+def screenshots():
+    SCREENSHOTS.mkdir(exist_ok=True)
+    return SCREENSHOTS

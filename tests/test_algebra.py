@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import quaternion_components, random_quaternions, scipy_rotation
 from hypothesis import given
 from hypothesis import strategies as st
+from named_quaternions import quaternion_components, random_quaternions, scipy_rotation
 
 import quatedu as qe
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import random_quaternions
+from named_quaternions import random_quaternions
 
 import quatedu as qe
 from quatedu import arrays

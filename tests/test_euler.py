@@ -5,9 +5,9 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import random_quaternions, same_rotation
 from hypothesis import given
 from hypothesis import strategies as st
+from named_quaternions import random_quaternions, same_rotation
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe

@@ -2,9 +2,9 @@
 
 import numpy as np
 import pytest
-from conftest import IDENTITY, random_quaternions, same_rotation, unit_quaternions
 from hypothesis import given
 from hypothesis import strategies as st
+from named_quaternions import IDENTITY, random_quaternions, same_rotation, unit_quaternions
 from scipy.spatial.transform import Rotation, Slerp
 
 import quatedu as qe
@@ -198,3 +198,9 @@ def test_angle_between_ignores_sign_and_length():
     q = qe.from_axis_angle([1, 2, 3], 0.7)
     assert np.isclose(qe.angle_between(IDENTITY, q), 0.7)
     assert np.isclose(qe.angle_between(-2 * IDENTITY, 3 * q), 0.7)
+
+
+def test_nlerp_through_zero_is_a_clear_error():
+    with pytest.raises(ValueError, match="chord passes through 0"):
+        qe.nlerp(IDENTITY, -IDENTITY, 0.5, shortest=False)
+    assert np.allclose(qe.nlerp(IDENTITY, -IDENTITY, 0.5), IDENTITY)

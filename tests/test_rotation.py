@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 import sympy as sp
-from conftest import (
+from hypothesis import given
+from hypothesis import strategies as st
+from named_quaternions import (
     HALF_TURN_X,
     IDENTITY,
     QUARTER_TURN_Z,
@@ -15,8 +17,6 @@ from conftest import (
     scipy_rotation,
     unit_quaternions,
 )
-from hypothesis import given
-from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe

@@ -5,7 +5,7 @@ import http.server
 import threading
 
 import pytest
-from conftest import free_port
+from servers import free_port
 
 
 @pytest.fixture(scope="module")
@@ -24,7 +24,7 @@ def offline(page, base):
 
     def route(request_route):
         url = request_route.request.url
-        if url.startswith(base) or url.startswith("data:"):
+        if url.startswith((base, "data:")):
             request_route.continue_()
         else:
             refused.append(url)
