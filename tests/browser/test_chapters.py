@@ -120,3 +120,4 @@ def test_chapter_runs_and_its_widgets_respond(page, lab, screenshots, name):
         assert image.get_attribute("src") != before, f"{name}: 'Next frame' did not change the image"
 
     page.screenshot(path=str(screenshots / f"{Path(name).stem}.png"), full_page=False)
+    page.evaluate("window.jupyterapp.shell.currentWidget.sessionContext.shutdown()")  # free its kernel
