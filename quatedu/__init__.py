@@ -41,6 +41,7 @@ from .algebra import (
     power,
     squared_norm,
 )
+from .camera import Camera
 from .euler import (
     SEQUENCES,
     GimbalLockWarning,
@@ -60,6 +61,7 @@ from .interpolate import (
 )
 from .quaternion import Quaternion
 from .rotation import angle_between, from_axis_angle, from_matrix, rotate, to_axis_angle, to_matrix
+from .trackball import ArcBall, BellTrackball
 
 __version__ = "0.1.0"
 
@@ -69,6 +71,9 @@ IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
 __all__ = [
     "IDENTITY",
     "SEQUENCES",
+    "ArcBall",
+    "BellTrackball",
+    "Camera",
     "GimbalLockWarning",
     "Quaternion",
     "angle_between",

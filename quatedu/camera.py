@@ -1,0 +1,118 @@
+"""A quaternion camera, in OpenGL's convention: it looks down its local −Z, with +Y up.
+
+``orientation`` is the unit quaternion that turns the camera's own axes into world
+axes: the camera's right is ``rotate(orientation, x)``, its up ``rotate(orientation, y)``
+and it looks along ``rotate(orientation, -z)``. A turn about a *world* axis multiplies
+on the left, ``q * orientation``; a turn about the camera's *own* axis multiplies on the
+right, ``orientation * q``. The source tutorial turns about ``orientation * UNIT_Z``
+(its own axis, expressed in world space) on the left — the same thing, since
+:math:`(o\\,q\\,o^{-1})\\,o = o\\,q`.
+
+After every turn the orientation is renormalised, so it stays a unit quaternion
+however many small turns are applied.
+"""
+
+import numpy as np
+
+from . import algebra, rotation
+
+X, Y, Z = np.eye(3)
+
+
+class Camera:
+    """A camera at ``position`` with ``orientation`` (camera → world), angles in radians.
+
+    >>> camera = Camera(position=(0, 0, 5))
+    >>> np.round(camera.view_matrix() @ [0, 0, 0, 1], 12) + 0.0   # the origin is 5 in front
+    array([ 0.,  0., -5.,  1.])
+    """
+
+    def __init__(self, position=(0.0, 0.0, 0.0), orientation=(1.0, 0.0, 0.0, 0.0)):
+        self.position = np.array(position, dtype=float)
+        if self.position.shape != (3,) or not np.all(np.isfinite(self.position)):
+            raise ValueError(f"position must be 3 finite numbers; got {position!r}")
+        self.orientation = algebra.normalize(orientation)
+
+    # --- turning ----------------------------------------------------------------------------
+
+    def rotate(self, q):
+        """Turn by the quaternion q about *world* axes: orientation ← q · orientation."""
+        self.orientation = algebra.normalize(algebra.multiply(q, self.orientation))
+        return self
+
+    def _turn_locally(self, axis, angle):
+        turn = rotation.from_axis_angle(axis, angle)
+        self.orientation = algebra.normalize(algebra.multiply(self.orientation, turn))
+        return self
+
+    def roll(self, angle):
+        """Turn about the camera's own z axis (its line of sight), radians."""
+        return self._turn_locally(Z, angle)
+
+    def yaw(self, angle):
+        """Turn about the camera's own y axis (its up), radians: positive looks left."""
+        return self._turn_locally(Y, angle)
+
+    def pitch(self, angle):
+        """Turn about the camera's own x axis (its right), radians: positive looks up."""
+        return self._turn_locally(X, angle)
+
+    # --- moving -----------------------------------------------------------------------------
+
+    @property
+    def right(self):
+        """The camera's +x axis, in world coordinates."""
+        return rotation.rotate(self.orientation, X)
+
+    @property
+    def up(self):
+        """The camera's +y axis, in world coordinates."""
+        return rotation.rotate(self.orientation, Y)
+
+    @property
+    def forward(self):
+        """The direction the camera looks, its −z axis, in world coordinates."""
+        return rotation.rotate(self.orientation, -Z)
+
+    def move(self, forward=0.0, right=0.0, up=0.0):
+        """Move along the camera's own axes (forward is where it looks)."""
+        self.position = self.position + forward * self.forward + right * self.right + up * self.up
+        return self
+
+    def look_at(self, eye, target, up=(0.0, 1.0, 0.0)):
+        """Stand at ``eye`` and look at ``target``, with ``up`` as near the camera's up as it can be.
+
+        As gluLookAt: f = (target − eye)/|…|, s = f × up/|…|, u = s × f; the camera's
+        x, y, z axes are s, u, −f. ``eye == target``, or ``up`` along the line of sight,
+        leave the orientation undefined: a ValueError.
+        """
+        eye, target, up = (np.asarray(v, dtype=float) for v in (eye, target, up))
+        f = target - eye
+        if not np.linalg.norm(f) > 0:
+            raise ValueError("look_at needs a target different from the eye")
+        f = f / np.linalg.norm(f)
+        s = np.cross(f, up)
+        if not np.linalg.norm(s) > 1e-12 * max(1.0, np.linalg.norm(up)):
+            raise ValueError("look_at needs an up vector that is not along the line of sight (nor zero)")
+        s = s / np.linalg.norm(s)
+        u = np.cross(s, f)
+        self.position = eye
+        self.orientation = rotation.from_matrix(np.column_stack([s, u, -f]))
+        return self
+
+    # --- the view matrix ----------------------------------------------------------------------
+
+    def view_matrix(self):
+        """The 4×4 world → camera matrix for column vectors: (Rᵀ, −Rᵀ p), equal to gluLookAt's."""
+        R = rotation.to_matrix(self.orientation)
+        view = np.eye(4)
+        view[:3, :3] = R.T
+        view[:3, 3] = -R.T @ self.position
+        return view
+
+    def view_matrix_gl(self):
+        """The view matrix as 16 numbers in OpenGL's column-major order (for glLoadMatrixf)."""
+        return self.view_matrix().T.ravel()
+
+    def __repr__(self):
+        return f"Camera(position={self.position.tolist()}, orientation={self.orientation.tolist()})"
