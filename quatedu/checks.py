@@ -451,3 +451,39 @@ def half_turn_about_z(answer):
         [([np.nan] * 4, "NaN: that is the naive trace formula dividing by w = 0; choose the largest of 4w², 4x², 4y², 4z².")],
         as_rotation=True,
     )
+
+
+# --- chapter 7: the camera ---------------------------------------------------------------
+
+
+def point_in_camera_coordinates(answer):
+    """The world point (1, 0, 0) in the coordinates of a camera at (0, 0, 5) looking at the origin, y up."""
+    return _check(
+        answer,
+        [1.0, 0.0, -5.0],
+        [([1.0, 0.0, 5.0], "the camera looks down its −z axis: a point in front of it has a negative z."),
+         ([-1.0, 0.0, -5.0], "x to the right stays x to the right: facing −z with y up, right is +x.")],
+        what="the point",
+    )
+
+
+def forward_after_local_yaw(answer):
+    """Where a camera looks after a local yaw of +90° from the start (looking down −z, y up)."""
+    return _check(
+        answer,
+        [-1.0, 0.0, 0.0],
+        [([1.0, 0.0, 0.0], "a positive yaw (right-handed, about +y) turns the view to the left, toward −x.")],
+        what="the direction",
+    )
+
+
+def tutorial_world_space_roll(answer):
+    """The orientation after the tutorial's roll by 0.4 about orientation * UNIT_Z, as one product."""
+    o = rotation.from_axis_angle([1, 2, 3], 0.7)
+    local = rotation.from_axis_angle(Z, 0.4)
+    return _check(
+        answer,
+        algebra.multiply(o, local),
+        [(algebra.multiply(local, o), "that turns about the world's z axis; the turn about o's own z is o · q_z, on the right.")],
+        as_rotation=True,
+    )

@@ -140,6 +140,19 @@ def _half_turn_controls():
     return {"angle_degrees": ipywidgets.Dropdown(options=[90.0, 170.0, 179.0, 179.9, 179.99, 179.999, 179.9999, 180.0], value=179.99, description="angle (°)")}
 
 
+def _fly_through_controls():
+    return {
+        "yaw": _slider(0.0, -180.0, 180.0, 5.0, "yaw (°)"),
+        "pitch": _slider(0.0, -89.0, 89.0, 1.0, "pitch (°)"),
+        "roll": _slider(0.0, -180.0, 180.0, 5.0, "roll (°)"),
+        "forward": _slider(2.0, -4.0, 10.0, 0.25, "forward"),
+    }
+
+
+def _camera_yaw_controls():
+    return {"yaw_change": _slider(40.0, -180.0, 180.0, 5.0, "yaw by (°)")}
+
+
 DEMOS = {
     "complex_rotation": Demo(plotting.draw_complex_rotation, _complex_rotation_controls),
     "product": Demo(plotting.draw_product, _product_controls),
@@ -148,6 +161,8 @@ DEMOS = {
     "gimbal": Demo(plotting.draw_gimbal, _gimbal_controls),
     "local_turns": Demo(plotting.draw_local_turns, _local_turn_controls),
     "interpolation": Demo(plotting.draw_interpolation, _interpolation_controls),
+    "fly_through": Demo(plotting.draw_fly_through, _fly_through_controls),
+    "camera_yaw": Demo(plotting.draw_euler_versus_quaternion_camera, _camera_yaw_controls),
     "composition": Demo(plotting.draw_composition, _composition_controls),
     "near_half_turn": Demo(plotting.draw_near_half_turn, _half_turn_controls),
 }
@@ -186,6 +201,16 @@ def local_turns():
 def interpolation():
     """Chapter 6: lerp, nlerp and slerp between two orientations, with a t slider."""
     return DEMOS["interpolation"].widget()
+
+
+def fly_through():
+    """Chapter 7: roll, yaw, pitch and forward sliders flying the camera through a scene."""
+    return DEMOS["fly_through"].widget()
+
+
+def camera_yaw():
+    """Chapter 7: an Euler camera and a quaternion camera looking straight up, yawing."""
+    return DEMOS["camera_yaw"].widget()
 
 
 def composition():

@@ -53,6 +53,11 @@ CASES = [
     (checks.nearest_rotation_of_drifted, drift.nearest_rotation(checks.drifted_matrix()), False,
      drift.gram_schmidt(checks.drifted_matrix()), "Gram–Schmidt"),
     (checks.half_turn_about_z, [0, 0, 0, 1], True, [np.nan] * 4, "naive trace formula"),
+    (checks.point_in_camera_coordinates, [1, 0, -5], False, [1, 0, 5], "negative z"),
+    (checks.forward_after_local_yaw, [-1, 0, 0], False, [1, 0, 0], "to the left"),
+    (checks.tutorial_world_space_roll,
+     qe.multiply(qe.from_axis_angle([1, 2, 3], 0.7), qe.from_axis_angle([0, 0, 1], 0.4)), True,
+     qe.multiply(qe.from_axis_angle([0, 0, 1], 0.4), qe.from_axis_angle([1, 2, 3], 0.7)), "world's z"),
 ]
 IDS = [case[0].__name__ for case in CASES]
 
