@@ -8,6 +8,7 @@ dependencies:
   - sympy>=1.12
   - matplotlib>=3.7
   - ipywidgets>=8
+  - ipympl>=0.9
   - jupyterlab>=4
   - voila>=0.5
   - pytest>=7

@@ -57,5 +57,25 @@ def main(repeats):
         )
 
 
+def time_trackball_drag(moves=20):
+    """Chapter 8's mouse demo: seconds per drag step (the trackball, then the redraw)."""
+    from matplotlib.backend_bases import MouseButton, MouseEvent
+
+    demo = widgets.TrackballDemo()
+    canvas = demo.figure.canvas
+    x, y = demo.figure.bbox.width / 2, demo.figure.bbox.height / 2
+    MouseEvent("button_press_event", canvas, x, y, button=MouseButton.LEFT)._process()
+    times = []
+    for step in range(1, moves + 1):
+        start = time.perf_counter()
+        MouseEvent("motion_notify_event", canvas, x + 5 * step, y + 2 * step, button=MouseButton.LEFT)._process()
+        canvas.draw()  # ipympl renders on draw_idle; Agg renders here
+        times.append(time.perf_counter() - start)
+    plt.close(demo.figure)
+    return times
+
+
 if __name__ == "__main__":
     main(int(sys.argv[1]) if len(sys.argv) > 1 else 3)
+    drag = time_trackball_drag()
+    print(f"{'trackball drag':<20} {np.median(drag) * 1e3:7.1f}ms {np.percentile(drag, 95) * 1e3:7.1f}ms")

@@ -61,7 +61,7 @@ from .interpolate import (
 )
 from .quaternion import Quaternion
 from .rotation import angle_between, from_axis_angle, from_matrix, rotate, to_axis_angle, to_matrix
-from .trackball import ArcBall, BellTrackball
+from .trackball import ArcBall, BellTrackball, NaiveTrackball
 
 __version__ = "0.1.0"
 
@@ -75,6 +75,7 @@ __all__ = [
     "BellTrackball",
     "Camera",
     "GimbalLockWarning",
+    "NaiveTrackball",
     "Quaternion",
     "angle_between",
     "angular_speed",

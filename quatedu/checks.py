@@ -487,3 +487,34 @@ def tutorial_world_space_roll(answer):
         [(algebra.multiply(local, o), "that turns about the world's z axis; the turn about o's own z is o · q_z, on the right.")],
         as_rotation=True,
     )
+
+
+# --- chapter 8: the trackball -------------------------------------------------------------
+
+
+def arcball_drag_up_30(answer):
+    """The ArcBall quaternion for a drag from the ball's centre (0, 0, 1) to (0, sin 30°, cos 30°)."""
+    half = np.pi / 6
+    right = [np.cos(half), -np.sin(half), 0.0, 0.0]
+    return _check(
+        answer,
+        right,
+        [([np.cos(half), np.sin(half), 0.0, 0.0], "that is p0 p1*, the turn back: the ArcBall's drag is q = p1 p0*."),
+         (rotation.from_axis_angle([-1, 0, 0], half), "that turns by the arc, 30°; the ArcBall turns by twice the arc, 60°.")],
+        as_rotation=True,
+    )
+
+
+def closed_loop_angle(answer):
+    """The angle (degrees) the ArcBall is turned by after a closed mouse loop."""
+    return _check(answer, 0.0, [], what="the angle")
+
+
+def bell_height(answer):
+    """The height z of Bell's surface at distance d = 0.8 from the centre (radius 1)."""
+    return _check(
+        answer,
+        0.625,
+        [(0.6, "√(1 − d²) = 0.6 is the sphere; beyond d² = 1/2 Bell uses the hyperbola z = 1/(2d).")],
+        what="z",
+    )

@@ -673,3 +673,39 @@ def draw_euler_versus_quaternion_camera(yaw_change):
         ax.set(xlim=(-1.4, 1.4), ylim=(-1.4, 1.4), aspect="equal", xticks=[], yticks=[], title=title)
     fig.suptitle(f"looking straight up, then yaw {yaw_change:.0f}° (seen from above: x right, −z up the page)")
     return fig
+
+
+# --- chapter 8: the trackball -----------------------------------------------------------------
+
+
+def draw_trackball_view(ax, q):
+    """The aircraft turned by q, seen as the trackball sees the screen: x right, y up, z at you."""
+    ax.clear()
+    draw_body(ax, q)
+    _bare_3d(ax, "drag me")
+    ax.view_init(elev=90, azim=-90)
+
+
+def draw_mouse_loop(kind, loop_size=60):
+    """The rotation left after a closed square mouse loop, for ArcBall, Bell and naive mappings.
+
+    ``kind`` names one of ``quatedu.widgets.TRACKBALLS``; the loop starts and ends at the
+    centre of a ball of radius 100 pixels.
+    """
+    from .widgets import TRACKBALLS
+
+    ball = TRACKBALLS[kind]((200, 200), 100)
+    corners = [(200, 200), (200 + loop_size, 200), (200 + loop_size, 200 + loop_size), (200, 200 + loop_size), (200, 200)]
+    path = np.concatenate([np.linspace(a, b, 20) for a, b in zip(corners[:-1], corners[1:])])
+    ball.push(path[0])
+    for point in path[1:]:
+        ball.move(point)
+    left_over = np.degrees(float(rotation.to_axis_angle(ball.release(path[-1]))[1]))
+    fig = plt.figure(figsize=(9, 4.2))
+    loop_ax = fig.add_subplot(1, 2, 1)
+    loop_ax.plot(path[:, 0], path[:, 1], "-o", ms=2)
+    loop_ax.set(xlim=(130, 330), ylim=(330, 130), aspect="equal", title="the mouse goes round and back", xlabel="x (px)", ylabel="y (px, down)")
+    body = fig.add_subplot(1, 2, 2, projection="3d")
+    draw_trackball_view(body, ball.rotation)
+    body.set_title(f"{kind}: turned by {left_over:.2f}° at the end")
+    return fig

@@ -174,3 +174,25 @@ class BellTrackball(_Ball):
             return IDENTITY
         angle = 2 * np.arcsin(min(np.linalg.norm(p1 - p0) / 2, 1.0))
         return rotation.from_axis_angle(axis, angle)
+
+
+class NaiveTrackball(_Ball):
+    """The naive mapping many programs start with: a drag by (dx, dy) turns about the
+    screen axis perpendicular to it, by |(dx, dy)| / radius radians.
+
+    Each move adds its own little turn, and those turns do not commute, so a closed
+    mouse loop leaves the object turned: it is not path independent.
+    """
+
+    def _begin(self, point):
+        return self._map(point)
+
+    def _map(self, point):
+        return np.array(self._plane(point))
+
+    @staticmethod
+    def _turn(p0, p1):
+        dx, dy = p1 - p0
+        if not np.hypot(dx, dy) > 0:
+            return IDENTITY
+        return rotation.from_axis_angle([-dy, dx, 0.0], np.hypot(dx, dy))

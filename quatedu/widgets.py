@@ -13,6 +13,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from . import plotting
+from .trackball import ArcBall, BellTrackball, NaiveTrackball
+
+#: The trackball mappings a learner can pick in chapter 8.
+TRACKBALLS = {"ArcBall (Shoemake)": ArcBall, "Bell": BellTrackball, "naive": NaiveTrackball}
 
 
 @dataclass(frozen=True)
@@ -153,6 +157,12 @@ def _camera_yaw_controls():
     return {"yaw_change": _slider(40.0, -180.0, 180.0, 5.0, "yaw by (°)")}
 
 
+def _mouse_loop_controls():
+    import ipywidgets
+
+    return {"kind": ipywidgets.Dropdown(options=list(TRACKBALLS), value="naive", description="trackball")}
+
+
 DEMOS = {
     "complex_rotation": Demo(plotting.draw_complex_rotation, _complex_rotation_controls),
     "product": Demo(plotting.draw_product, _product_controls),
@@ -163,6 +173,7 @@ DEMOS = {
     "interpolation": Demo(plotting.draw_interpolation, _interpolation_controls),
     "fly_through": Demo(plotting.draw_fly_through, _fly_through_controls),
     "camera_yaw": Demo(plotting.draw_euler_versus_quaternion_camera, _camera_yaw_controls),
+    "mouse_loop": Demo(plotting.draw_mouse_loop, _mouse_loop_controls),
     "composition": Demo(plotting.draw_composition, _composition_controls),
     "near_half_turn": Demo(plotting.draw_near_half_turn, _half_turn_controls),
 }
@@ -246,3 +257,75 @@ def presenter_mode():
 
     matplotlib.rcParams.update({"font.size": 15, "axes.titlesize": 16, "figure.dpi": 110})
     return HTML(PRESENTER_CSS)
+
+
+def mouse_loop():
+    """Chapter 8: what a closed mouse loop leaves behind, for each trackball mapping."""
+    return DEMOS["mouse_loop"].widget()
+
+
+class TrackballDemo:
+    """Drag the aircraft with the mouse (chapter 8). Needs ``%matplotlib widget`` (ipympl).
+
+    Mouse events arrive in figure pixels with y growing upward; the trackballs take
+    screen points with y growing downward, so y is flipped here, once. "spin on" turns
+    the aircraft on by the angular velocity the last drag left, for one second.
+    """
+
+    def __init__(self, kind="ArcBall (Shoemake)"):
+        import ipywidgets
+        import matplotlib.pyplot as plt
+
+        with plt.ioff():
+            self.figure = plt.figure(figsize=(5, 5))
+        self.axes = self.figure.add_subplot(projection="3d")
+        self.axes.disable_mouse_rotation()  # our trackball turns it, not mplot3d's
+        self.kind = ipywidgets.Dropdown(options=list(TRACKBALLS), value=kind, description="trackball")
+        self.spin_button = ipywidgets.Button(description="spin on")
+        self.spin_button.on_click(lambda _: self.spin(1.0))
+        self.rotation = plotting.IDENTITY_ROTATION
+        self.ball = None
+        canvas = self.figure.canvas
+        canvas.mpl_connect("button_press_event", self.press)
+        canvas.mpl_connect("motion_notify_event", self.drag)
+        canvas.mpl_connect("button_release_event", self.release)
+        self.redraw()
+
+    def _screen_point(self, event):
+        return (event.x, self.figure.bbox.height - event.y)
+
+    def press(self, event):
+        width, height = self.figure.bbox.width, self.figure.bbox.height
+        self.ball = TRACKBALLS[self.kind.value]((width / 2, height / 2), 0.45 * min(width, height), initial=self.rotation)
+        self.ball.push(self._screen_point(event))
+
+    def drag(self, event):
+        if self.ball is None or event.button is None:
+            return
+        self.rotation = self.ball.move(self._screen_point(event))
+        self.redraw()
+
+    def release(self, event):
+        if self.ball is not None:
+            self.rotation = self.ball.release(self._screen_point(event))
+            self.redraw()
+
+    def spin(self, seconds):
+        if self.ball is not None:
+            self.rotation = self.ball.spin(seconds)
+            self.redraw()
+
+    def redraw(self):
+        plotting.draw_trackball_view(self.axes, self.rotation)
+        self.figure.canvas.draw_idle()
+
+    def widget(self):
+        """The controls above the live figure."""
+        import ipywidgets
+
+        return ipywidgets.VBox([ipywidgets.HBox([self.kind, self.spin_button]), self.figure.canvas])
+
+
+def trackball(kind="ArcBall (Shoemake)"):
+    """Chapter 8: the aircraft, turned by dragging it with the mouse (needs %matplotlib widget)."""
+    return TrackballDemo(kind).widget()

@@ -58,6 +58,8 @@ CASES = [
     (checks.tutorial_world_space_roll,
      qe.multiply(qe.from_axis_angle([1, 2, 3], 0.7), qe.from_axis_angle([0, 0, 1], 0.4)), True,
      qe.multiply(qe.from_axis_angle([0, 0, 1], 0.4), qe.from_axis_angle([1, 2, 3], 0.7)), "world's z"),
+    (checks.arcball_drag_up_30, qe.from_axis_angle([-1, 0, 0], D(60)), True, qe.from_axis_angle([1, 0, 0], D(60)), "p1 p0*"),
+    (checks.bell_height, 0.625, False, 0.6, "hyperbola"),
 ]
 IDS = [case[0].__name__ for case in CASES]
 

@@ -82,3 +82,14 @@ def test_radius_must_be_positive(radius):
         ArcBall(center=(0, 0), radius=radius)
     with pytest.raises(ValueError, match="positive"):
         BellTrackball(center=(0, 0), radius=radius)
+
+
+def test_naive_trackball_is_not_path_independent():
+    loop = [(200, 200), (260, 200), (260, 260), (200, 260), (200, 200)]
+    from quatedu import NaiveTrackball
+
+    q = wander(NaiveTrackball((200, 200), 100), loop)
+    assert abs(abs(q[0]) - 1) > 1e-3
+    drag = NaiveTrackball((0, 0), 100)
+    drag.push((0, 0))
+    assert np.isclose(qe.to_axis_angle(drag.move((50, 0)))[1], 0.5)  # |drag| / radius

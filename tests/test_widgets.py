@@ -5,6 +5,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
+import numpy as np
 import pytest
 
 from quatedu import plotting, widgets
@@ -50,3 +51,19 @@ def test_product_highlights_the_table_cell_and_reports_typos():
 
 def test_rotation_with_a_zero_axis_still_draws():
     assert plotting.draw_rotation(0, 0, 0, 45).axes
+
+
+def test_trackball_demo_turns_the_aircraft_on_a_real_matplotlib_drag():
+    from matplotlib.backend_bases import MouseButton, MouseEvent
+
+    demo = widgets.TrackballDemo()
+    canvas = demo.figure.canvas
+    width, height = demo.figure.bbox.width, demo.figure.bbox.height
+    start, end = (width / 2, height / 2), (width / 2 + 60, height / 2 + 20)
+    MouseEvent("button_press_event", canvas, *start, button=MouseButton.LEFT)._process()
+    MouseEvent("motion_notify_event", canvas, *end, button=MouseButton.LEFT)._process()
+    MouseEvent("button_release_event", canvas, *end, button=MouseButton.LEFT)._process()
+    assert not np.allclose(demo.rotation, [1, 0, 0, 0])
+    # dragging right carries the point of the ball facing you (+z) to the right (+x)
+    assert plotting.rotation.rotate(demo.rotation, [0, 0, 1])[0] > 0
+    demo.spin(0.1)

@@ -121,3 +121,26 @@ def test_chapter_runs_and_its_widgets_respond(page, lab, screenshots, name):
 
     page.screenshot(path=str(screenshots / f"{Path(name).stem}.png"), full_page=False)
     page.evaluate("window.jupyterapp.shell.currentWidget.sessionContext.shutdown()")  # free its kernel
+
+
+def test_a_mouse_drag_turns_the_trackball_object(page, lab, screenshots):
+    open_notebook(page, lab, "08-trackball.ipynb")
+    run_all(page)
+    canvas = page.locator(".jupyter-matplotlib canvas").first  # the trackball: the first figure
+    canvas.wait_for(timeout=30_000)
+    canvas.scroll_into_view_if_needed()
+    page.wait_for_timeout(1000)
+    before = canvas.screenshot()
+    box = canvas.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for step in range(1, 11):
+        page.mouse.move(x + 8 * step, y + 3 * step)
+        page.wait_for_timeout(50)
+    page.mouse.up()
+    page.wait_for_timeout(2000)  # the kernel redraws and ipympl sends the new image
+    assert canvas.screenshot() != before, "dragging did not turn the object"
+    assert error_outputs(page) == []
+    canvas.screenshot(path=str(screenshots / "08-trackball-drag.png"))
+    page.evaluate("window.jupyterapp.shell.currentWidget.sessionContext.shutdown()")
