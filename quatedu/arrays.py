@@ -96,6 +96,8 @@ def unstack(array):
     Copying the components out once, instead of working on strided views, makes
     every elementwise step on a large batch run about three times faster.
     """
+    if array.ndim == 1 and array.dtype != object:  # one numeric quaternion: no copy needed
+        return tuple(array)
     return tuple(np.ascontiguousarray(np.moveaxis(array, -1, 0)))
 
 
@@ -105,6 +107,8 @@ def stack(*components):
     The result is a view of a component-major block (each component contiguous),
     which is what the next ``unstack`` wants; numpy treats it as any other array.
     """
+    if all(isinstance(c, (np.floating, float)) for c in components):  # one numeric quaternion
+        return np.array(components)
     return np.moveaxis(np.stack(np.broadcast_arrays(*components)), 0, -1)
 
 

@@ -56,3 +56,13 @@ def test_a_zero_quaternion_deep_in_a_big_batch_is_reported_where_it_is(rng):
         qe.to_matrix(q)
     with pytest.raises(ValueError, match="zero quaternion"):
         qe.rotate(q, np.ones(3))
+
+
+def test_one_quaternion_gives_the_same_numbers_and_dtype_as_a_batch(rng):
+    q = random_quaternions(rng, 5)
+    v = rng.normal(size=(5, 3))
+    for n in range(5):
+        assert np.array_equal(qe.multiply(q[n], q[4 - n]), qe.multiply(q, q[::-1])[n])
+        assert np.array_equal(qe.rotate(q[n], v[n]), qe.rotate(q, v)[n])
+    single = qe.multiply(q[0].astype(np.float32), q[1].astype(np.float32))
+    assert single.dtype == np.float32 and single.shape == (4,)
