@@ -75,7 +75,7 @@ def _nbconvert(notebook, output):
     return subprocess.run(
         [sys.executable, "-m", "jupyter", "nbconvert", "--to", "html", "--execute",
          f"--ExecutePreprocessor.timeout={CELL_TIMEOUT_SECONDS}", f"--output-dir={output}", *EXPORT_OPTIONS, str(notebook)],
-        capture_output=True, text=True,
+        capture_output=True, text=True, check=False,
     )  # fmt: skip
 
 

@@ -27,7 +27,7 @@ Where things live
 array([0., 1., 0.])
 """
 
-import numpy as np
+import numpy as np  # noqa: F401  (the docstring example above uses it)
 
 from .algebra import (
     conjugate,
@@ -60,13 +60,19 @@ from .interpolate import (
     squad_control_points,
 )
 from .quaternion import Quaternion
-from .rotation import angle_between, from_axis_angle, from_matrix, rotate, to_axis_angle, to_matrix
+from .rotation import (
+    IDENTITY,
+    angle_between,
+    from_axis_angle,
+    from_matrix,
+    nearest_rotation,
+    rotate,
+    to_axis_angle,
+    to_matrix,
+)
 from .trackball import ArcBall, BellTrackball, NaiveTrackball
 
 __version__ = "0.1.0"
-
-#: The identity rotation, (1, 0, 0, 0).
-IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
 
 __all__ = [
     "IDENTITY",
@@ -91,6 +97,7 @@ __all__ = [
     "lerp",
     "log",
     "multiply",
+    "nearest_rotation",
     "nlerp",
     "norm",
     "normalize",

@@ -9,6 +9,7 @@ import contextlib
 
 import numpy as np
 
+from . import arrays
 from .arrays import as_components, blockwise, is_symbolic, leading_shape, sqrt, stack, unstack
 
 
@@ -228,4 +229,4 @@ def dot(p, q):
     np.float64(0.5)
     """
     p, q = _quaternions((p, "p"), (q, "q"))
-    return np.sum(p * q, axis=-1)
+    return arrays.dot(p, q)

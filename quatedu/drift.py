@@ -7,6 +7,8 @@ Each keeps its step count honest: ``count`` products, recorded every ``record_ev
 
 import numpy as np
 
+from .rotation import nearest_rotation  # noqa: F401  (the SVD repair, with the chapter's other repairs)
+
 
 def repeat_quaternion(step, count, dtype=np.float64, record_every=1000, renormalise=None):
     """Compose q ← q · step, ``count`` times from the identity; return (steps, |q| − 1).
@@ -72,13 +74,6 @@ def gram_schmidt(R):
     second = R[:, 1] - (R[:, 1] @ first) * first
     second /= np.linalg.norm(second)
     return np.column_stack([first, second, np.cross(first, second)])
-
-
-def nearest_rotation(R):
-    """The rotation closest to R (Frobenius norm): U Vᵀ from the SVD R = U Σ Vᵀ."""
-    U, _, Vt = np.linalg.svd(np.asarray(R, float))
-    D = np.diag([1.0, 1.0, np.sign(np.linalg.det(U @ Vt))])
-    return U @ D @ Vt
 
 
 def naive_from_matrix(R):

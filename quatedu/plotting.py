@@ -13,7 +13,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from . import algebra, rotation
 from .quaternion import Quaternion
 
-IDENTITY_ROTATION = np.array([1.0, 0.0, 0.0, 0.0])
+IDENTITY_ROTATION = rotation.IDENTITY
 
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z, as in most 3-D software
 

@@ -27,6 +27,10 @@ from .arrays import (
     unstack,
 )
 
+#: The identity rotation, (1, 0, 0, 0) (read-only: it is shared).
+IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+IDENTITY.flags.writeable = False
+
 #: How far R Rᵀ may be from the identity (Frobenius norm) for ``from_matrix``.
 ORTHOGONALITY_TOLERANCE = 1e-6
 
@@ -272,3 +276,21 @@ def angle_between(p, q):
     relative = multiply(normalize(q), conjugate(normalize(p)))
     vector = np.sqrt(np.einsum("...i,...i->...", relative[..., 1:], relative[..., 1:]))
     return 2 * np.arctan2(vector, np.abs(relative[..., 0]))
+
+
+def nearest_rotation(R):
+    r"""The rotation closest to the square matrix R (Frobenius norm): :math:`U D V^T` from the SVD.
+
+    With :math:`R = U \Sigma V^T`, the nearest orthogonal matrix is :math:`U V^T`; D flips the
+    sign of the last column when that would be a reflection, so the result has det +1.
+    This is also the rotation part of a polar decomposition, R = (rotation)(symmetric).
+
+    >>> np.round(nearest_rotation(2 * np.eye(3)), 12)
+    array([[1., 0., 0.],
+           [0., 1., 0.],
+           [0., 0., 1.]])
+    """
+    U, _, Vt = np.linalg.svd(np.asarray(R, dtype=float))
+    D = np.eye(U.shape[-1])
+    D[-1, -1] = np.sign(np.linalg.det(U @ Vt))
+    return U @ D @ Vt

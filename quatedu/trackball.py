@@ -16,8 +16,7 @@ import time
 import numpy as np
 
 from . import algebra, rotation
-
-IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
+from .rotation import IDENTITY
 
 
 class _Ball:

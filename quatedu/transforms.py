@@ -294,12 +294,9 @@ class Transform:
         With the SVD A = U Σ Vᵀ, R = U Vᵀ (with a sign fixed so that det R = +1): the
         rotation nearest to A. For A = R·Scaling it returns R, as Eigen's ``rotation()``.
         """
-        U, sigma, Vt = np.linalg.svd(self.linear())
-        if np.any(sigma == 0):
+        if np.any(np.linalg.svd(self.linear(), compute_uv=False) == 0):
             raise ValueError("the linear part is singular (a zero scaling): it has no rotation part")
-        D = np.eye(self.dim)
-        D[-1, -1] = np.sign(np.linalg.det(U @ Vt))
-        return U @ D @ Vt
+        return rotation.nearest_rotation(self.linear())
 
     def is_isometry(self):
         """True when the linear part is a rotation (a rigid motion)."""
