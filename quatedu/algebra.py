@@ -77,6 +77,10 @@ def squared_norm(q):
     np.float64(30.0)
     """
     (q,) = _quaternions((q, "q"))
+    return _squared_norm(q)
+
+
+def _squared_norm(q):
     w, x, y, z = unstack(q)
     return w * w + x * x + y * y + z * z
 
@@ -91,7 +95,7 @@ def norm(q):
 
 
 def _require_nonzero(length, q, action):
-    if is_symbolic(length):
+    if isinstance(length, float) and length != 0 or is_symbolic(length):
         return
     zero = np.asarray(length) == 0
     if np.any(zero):
@@ -127,7 +131,7 @@ def inverse(q):
     array([ 0. , -0. , -0. , -0.5])
     """
     (q,) = _quaternions((q, "q"))
-    length2 = squared_norm(q)
+    length2 = _squared_norm(q)
     _require_nonzero(length2, q, "invert")
     return conjugate(q) / np.asarray(length2)[..., None]
 
@@ -141,12 +145,12 @@ def normalize(q):
     array([0. , 0.6, 0. , 0.8])
     """
     (q,) = _quaternions((q, "q"))
-    if not is_symbolic(q) and not np.all(np.isfinite(q)):
+    if not is_symbolic(q) and not np.isfinite(q).all():
         raise ValueError(
             "cannot normalise a quaternion with non-finite components (nan or inf); "
             f"got {q if q.ndim == 1 else 'a batch containing one'}"
         )
-    length = norm(q)
+    length = sqrt(_squared_norm(q))
     _require_nonzero(length, q, "normalise")
     return q / np.asarray(length)[..., None]
 

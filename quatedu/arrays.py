@@ -27,14 +27,15 @@ def is_symbolic(*values):
     >>> is_symbolic([1.0, 2.0]), is_symbolic([sp.Symbol("w"), 0, 0, 0])
     (False, True)
     """
-    import sympy
-
     for value in values:
-        if isinstance(value, sympy.Basic):
-            return True
-        array = np.asarray(value)
-        if array.dtype == object:
-            return True
+        if isinstance(value, np.ndarray):  # the common cases first: they cost no import
+            if value.dtype == object:
+                return True
+        elif not isinstance(value, (float, int)):
+            import sympy
+
+            if isinstance(value, sympy.Basic) or np.asarray(value).dtype == object:
+                return True
     return False
 
 
@@ -78,6 +79,8 @@ def leading_shape(*arrays_and_names):
     component axis and takes no part in broadcasting.
     """
     shapes = [array.shape[:-1] for array, _ in arrays_and_names]
+    if all(shape == shapes[0] for shape in shapes):
+        return shapes[0]
     try:
         return np.broadcast_shapes(*shapes)
     except ValueError:
@@ -162,6 +165,8 @@ def blockwise(*core_ndims):
     def decorate(formula):
         @functools.wraps(formula)
         def run(*arrays, **options):
+            if all(a.ndim == k for a, k in zip(arrays, core_ndims)):  # one of each
+                return formula(*arrays, **options)
             cores = [a.shape[a.ndim - k :] for a, k in zip(arrays, core_ndims)]
             leading = np.broadcast_shapes(*(a.shape[: a.ndim - k] for a, k in zip(arrays, core_ndims)))
             count = math.prod(leading)

@@ -56,7 +56,7 @@ def from_axis_angle(axis, angle):
     ax, ay, az = unstack(axis)
     length2 = ax * ax + ay * ay + az * az
     length = sqrt(np.asarray(length2, dtype=object) if symbolic else length2)
-    if not symbolic and np.any(length == 0):
+    if not symbolic and (length == 0).any():
         raise ValueError(
             "the rotation axis must be a non-zero vector; got (0, 0, 0), which has no "
             "direction (any non-zero length is accepted)"
