@@ -73,12 +73,16 @@ def test_move_goes_along_the_cameras_own_axes():
     assert np.allclose(camera.position, [2, 1, 1])
 
 
-def test_many_small_turns_keep_the_orientation_a_unit_quaternion():
+def test_a_million_small_turns_keep_the_orientation_a_unit_quaternion():
+    # 10^6 increments, each renormalised: the orientation stays unit to rounding, and
+    # it is still the right rotation, the 500 000th power of one yaw-then-pitch step.
     camera = Camera()
-    for _ in range(50_000):  # 10^5 increments in all (about 9 s here), each renormalised
+    for _ in range(500_000):
         camera.yaw(1e-3)
         camera.pitch(-7e-4)
-    assert np.isclose(qe.norm(camera.orientation), 1, atol=1e-15)
+    assert abs(qe.norm(camera.orientation) - 1) < 1e-15
+    step = qe.multiply(qe.from_axis_angle([0, 1, 0], 1e-3), qe.from_axis_angle([1, 0, 0], -7e-4))
+    assert qe.angle_between(camera.orientation, qe.power(step, 500_000)) < 1e-10
 
 
 def test_bad_input():
