@@ -47,14 +47,14 @@ def test_environment_yml_pins_python_as_pyproject_does():
 
 
 def test_notebooks_are_committed_stripped():
+    result = subprocess.run(  # one nbstripout for all of them: it names each one it would strip
+        [sys.executable, "-m", "nbstripout", "--verify", "--keep-id", *map(str, NOTEBOOKS)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert result.returncode == 0, f"notebooks with outputs (run `make strip`):\n{result.stdout}"
     for path in NOTEBOOKS:
-        result = subprocess.run(
-            [sys.executable, "-m", "nbstripout", "--verify", "--keep-id", str(path)],
-            capture_output=True,
-            text=True,
-            check=False,
-        )
-        assert result.returncode == 0, f"{path.name} has outputs: run `make strip`\n{result.stdout}"
         notebook = json.loads(path.read_text())
         for cell in notebook["cells"]:
             if cell["cell_type"] == "code":
