@@ -27,11 +27,24 @@ class Demo:
     controls: Callable[[], dict]
 
     def widget(self):
-        """The live demo: controls above, the figure below, redrawn on every change."""
+        """The live demo: controls above, the figure below, redrawn on every change.
+
+        Each redraw closes the figure the previous one made, and shows the new one in
+        the widget's own output: the inline backend would do that by itself, but with
+        ``%matplotlib widget`` (chapter 8) figures left to pyplot pile up, unclosed,
+        and appear under whatever cell runs next.
+        """
         import ipywidgets
+        import matplotlib.pyplot as plt
+
+        shown = []
 
         def show(**values):
-            self.draw(**values)  # the inline backend shows the new figure; return nothing
+            while shown:
+                plt.close(shown.pop())
+            shown.append(self.draw(**values))
+            if isinstance(shown[0].canvas, ipywidgets.DOMWidget):  # ipympl: the canvas is a widget
+                plt.show()  # display it here, inside the output widget, and only here
 
         return ipywidgets.interactive(show, **self.controls())
 

@@ -32,6 +32,14 @@ def test_demo_builds_a_widget_with_its_controls(name):
     assert len(widget.children) == len(widgets.DEMOS[name].controls()) + 1  # controls + output
 
 
+def test_each_redraw_closes_the_figure_before_it():
+    # the inline backend closes figures itself; with %matplotlib widget nothing else would
+    widget = widgets.mouse_loop()
+    for kind in list(widgets.TRACKBALLS) * 3:
+        widget.children[0].value = kind
+    assert len(plt.get_fignums()) == 1
+
+
 def test_the_figure_changes_with_the_slider():
     first = plotting.draw_complex_rotation(0.0)
     second = plotting.draw_complex_rotation(1.0)

@@ -144,3 +144,27 @@ def test_a_mouse_drag_turns_the_trackball_object(page, lab, screenshots):
     assert error_outputs(page) == []
     canvas.screenshot(path=str(screenshots / "08-trackball-drag.png"))
     page.evaluate("window.jupyterapp.shell.currentWidget.sessionContext.shutdown()")
+
+
+def test_the_mouse_loop_selector_redraws_inside_its_widget(page, lab):
+    # With %matplotlib widget each redraw is a new ipympl canvas: it must replace the old
+    # one inside the demo's output, not pile up nor appear under the next cell
+    open_notebook(page, lab, "08-trackball.ipynb")
+    run_all(page)
+    demo = page.locator(".widget-interact").filter(has=page.locator("select")).first
+    figure = demo.locator(".widget-output .jupyter-matplotlib canvas").first
+    figure.wait_for(timeout=30_000)
+    figures_on_the_page = page.locator(".jupyter-matplotlib").count()
+    figure.scroll_into_view_if_needed()
+    page.wait_for_timeout(1000)
+    before = figure.screenshot()
+    demo.locator("select").select_option(label="ArcBall (Shoemake)")
+    for _ in range(30):  # the kernel draws the new figure and ipympl sends its image
+        page.wait_for_timeout(300)
+        if demo.locator(".widget-output .jupyter-matplotlib canvas").count() == 1 and figure.screenshot() != before:
+            break
+    assert figure.screenshot() != before, "choosing another trackball did not redraw the mouse-loop figure"
+    assert demo.locator(".widget-output .jupyter-matplotlib").count() == 1
+    assert page.locator(".jupyter-matplotlib").count() == figures_on_the_page, "a redraw left a stray figure"
+    assert error_outputs(page) == []
+    page.evaluate("window.jupyterapp.shell.currentWidget.sessionContext.shutdown()")
