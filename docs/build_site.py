@@ -11,6 +11,7 @@ OUTPUT/static/, so that no page needs the network. An index.html lists the chapt
 
 import html
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -18,7 +19,8 @@ import sys
 import tarfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+DOCS = Path(__file__).resolve().parent
+ROOT = DOCS.parent
 CACHE = ROOT / ".site-cache"
 #: npm package, the folder it becomes under static/
 ASSETS = {
@@ -56,13 +58,9 @@ def fetch_assets(static):
     shutil.rmtree(static / ".unpack", ignore_errors=True)
 
 
-def export(notebook, output, attempts=2):
-    """Execute and export one chapter; a hung execution (nbclient's cell timeout) is tried once more."""
-    for attempt in range(attempts):
-        result = _nbconvert(notebook, output)
-        if result.returncode == 0 or "CellTimeoutError" not in result.stderr or attempt + 1 == attempts:
-            break
-        print(f"{notebook.name}: the execution hung; trying once more", file=sys.stderr)
+def export(notebook, output):
+    """Execute and export one chapter, then point its page at the local Font Awesome."""
+    result = _nbconvert(notebook, output)
     if result.returncode != 0:
         raise RuntimeError(f"executing {notebook.name} failed:\n{result.stderr[-3000:]}")
     page = output / (notebook.stem + ".html")
@@ -72,10 +70,13 @@ def export(notebook, output, attempts=2):
 
 
 def _nbconvert(notebook, output):
+    # the patient client (docs/patient_kernel_client.py) keeps widget cells from stalling
+    environment = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(DOCS), os.environ.get("PYTHONPATH")]))}
     return subprocess.run(
         [sys.executable, "-m", "jupyter", "nbconvert", "--to", "html", "--execute",
-         f"--ExecutePreprocessor.timeout={CELL_TIMEOUT_SECONDS}", f"--output-dir={output}", *EXPORT_OPTIONS, str(notebook)],
-        capture_output=True, text=True, check=False,
+         f"--ExecutePreprocessor.timeout={CELL_TIMEOUT_SECONDS}", "--KernelManager.client_class=patient_kernel_client.PatientKernelClient",
+         f"--output-dir={output}", *EXPORT_OPTIONS, str(notebook)],
+        capture_output=True, text=True, check=False, env=environment,
     )  # fmt: skip
 
 
