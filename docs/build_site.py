@@ -4,8 +4,9 @@
 
 Each notebook in notebooks/ is executed in a fresh kernel and exported with nbconvert,
 outputs, animations and widget state included. nbconvert's pages load require.js, the
-widget renderer, MathJax and Font Awesome from CDNs; this script brings those four
-from the npm registry once (cached in .site-cache/) and points the pages at copies in
+widget renderer, MathJax and Font Awesome from CDNs, and the widget renderer fetches
+ipympl's figure widget from one too; this script brings those five from the npm
+registry once (cached in .site-cache/) and points the pages at copies in
 OUTPUT/static/, so that no page needs the network. An index.html lists the chapters.
 """
 
@@ -28,6 +29,7 @@ ASSETS = {
     "requirejs@2.3.8": "requirejs",
     "mathjax@2.7.9": "mathjax",
     "font-awesome@4.7.0": "font-awesome",
+    "jupyter-matplotlib@0.12.0": "jupyter-matplotlib",  # ipympl 0.10's figures (chapter 8)
 }
 EXPORT_OPTIONS = [
     "--HTMLExporter.require_js_url=static/requirejs/require.js",
@@ -36,15 +38,27 @@ EXPORT_OPTIONS = [
 ]
 #: No cell of the course takes more than a few seconds; longer means the execution hung.
 CELL_TIMEOUT_SECONDS = 90
+#: The widget renderer looks a module up with require.js before it tries a CDN: point it here.
+LOCAL_WIDGET_MODULES = {"jupyter-matplotlib": "static/jupyter-matplotlib/dist/index"}
+REQUIRE_JS_TAG = '<script src="static/requirejs/require.js"></script>'
 FONT_AWESOME_CDN = re.compile(r"https://[^\"']*font-awesome[^\"']*/css/font-awesome(\.min)?\.css")
 
 
+def tarball_of(package):
+    """Where ``npm pack`` leaves a package: @scope/name@1.0 becomes scope-name-1.0.tgz."""
+    return CACHE / (package.lstrip("@").replace("/", "-").replace("@", "-") + ".tgz")
+
+
+def assets_are_cached():
+    return all(tarball_of(package).exists() for package in ASSETS)
+
+
 def fetch_assets(static):
-    """Unpack the four front-end packages into ``static``, downloading them once with npm."""
+    """Unpack the front-end packages into ``static``, downloading them once with npm."""
     CACHE.mkdir(exist_ok=True)
     npm = shutil.which("npm")
     for package, folder in ASSETS.items():
-        tarball = CACHE / (package.lstrip("@").replace("/", "-").replace("@", "-") + ".tgz")
+        tarball = tarball_of(package)
         if not tarball.exists():
             if npm is None:
                 raise RuntimeError(f"npm is needed once to fetch {package} (apt-get install npm)")
@@ -65,7 +79,10 @@ def export(notebook, output):
         raise RuntimeError(f"executing {notebook.name} failed:\n{result.stderr[-3000:]}")
     page = output / (notebook.stem + ".html")
     text = FONT_AWESOME_CDN.sub("static/font-awesome/css/font-awesome.min.css", page.read_text())
-    page.write_text(text)
+    if REQUIRE_JS_TAG not in text:
+        raise RuntimeError(f"{page.name}: nbconvert's template no longer loads {REQUIRE_JS_TAG}")
+    paths = f"<script>require.config({{paths: {json.dumps(LOCAL_WIDGET_MODULES)}}});</script>"
+    page.write_text(text.replace(REQUIRE_JS_TAG, REQUIRE_JS_TAG + "\n" + paths, 1))
     return page
 
 

@@ -332,13 +332,18 @@ class TrackballDemo:
         plotting.draw_trackball_view(self.axes, self.rotation)
         self.figure.canvas.draw_idle()
 
-    def widget(self):
-        """The controls above the live figure."""
-        import ipywidgets
+    def _ipython_display_(self):
+        """The controls, then the live figure, each displayed on its own.
 
-        return ipywidgets.VBox([ipywidgets.HBox([self.kind, self.spin_button]), self.figure.canvas])
+        ipympl stores a still image of a canvas that is displayed by itself (not one
+        inside a box), and the exported pages of the static site show that image.
+        """
+        import ipywidgets
+        from IPython.display import display
+
+        display(ipywidgets.HBox([self.kind, self.spin_button]), self.figure.canvas)
 
 
 def trackball(kind="ArcBall (Shoemake)"):
     """Chapter 8: the aircraft, turned by dragging it with the mouse (needs %matplotlib widget)."""
-    return TrackballDemo(kind).widget()
+    return TrackballDemo(kind)

@@ -31,16 +31,14 @@ def built_site(tmp_path_factory):
     """The static site (docs/build_site.py), built once per test run into a temporary folder."""
     import importlib.util
 
-    root = ROOT
-    cached = (root / ".site-cache").exists() and len(list((root / ".site-cache").glob("*.tgz"))) == 4
-    if shutil.which("npm") is None and not cached:
+    spec = importlib.util.spec_from_file_location("build_site", ROOT / "docs" / "build_site.py")
+    build_site = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(build_site)
+    if shutil.which("npm") is None and not build_site.assets_are_cached():
         message = "the static site needs npm once, to fetch MathJax and the widget renderer (apt-get install npm)"
         if os.environ.get("CI") == "true":
             pytest.fail(message)
         pytest.skip(message)
-    spec = importlib.util.spec_from_file_location("build_site", root / "docs" / "build_site.py")
-    build_site = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(build_site)
     output = tmp_path_factory.mktemp("site")
     build_site.build(output)
     return output

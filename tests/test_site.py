@@ -36,5 +36,5 @@ def test_pages_load_their_scripts_and_styles_from_the_site(built_site):
         assert not EXTERNAL_ASSET.search(page), f"{chapter} loads a script or style from the network"
         for local in ("static/requirejs/require.js", "static/mathjax/MathJax.js", "static/html-manager/dist/embed-amd.js"):
             assert local in page, f"{chapter} does not use {local}"
-    for asset in ("requirejs/require.js", "mathjax/MathJax.js", "html-manager/dist/embed-amd.js", "font-awesome/css/font-awesome.min.css"):
+    for asset in ("requirejs/require.js", "mathjax/MathJax.js", "html-manager/dist/embed-amd.js", "font-awesome/css/font-awesome.min.css", "jupyter-matplotlib/dist/index.js"):
         assert (built_site / "static" / asset).exists(), asset

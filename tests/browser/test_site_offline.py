@@ -55,3 +55,22 @@ def test_embedded_widgets_render_offline(page, site_server):
     page.goto(f"{site_server}/01-complex-numbers-and-2d-rotation.html")
     page.wait_for_selector(".widget-slider", timeout=60_000)
     assert refused == [], f"the page asked the network for {refused}"
+
+
+def test_chapter_8s_ipympl_figures_show_their_still_image_offline(page, site_server, screenshots):
+    # ipympl's figures are widgets: the page needs jupyter-matplotlib from the site, and
+    # each figure the image the kernel stored; without them a learner sees empty frames
+    refused = offline(page, site_server)
+    page.goto(f"{site_server}/08-trackball.html")
+    page.wait_for_function(
+        """() => { const figures = [...document.querySelectorAll('.jupyter-matplotlib')];
+            return figures.length >= 2 && figures.every(figure => {
+                const canvas = figure.querySelector('canvas');
+                if (!canvas || !canvas.width) return false;
+                const pixels = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+                for (let i = 0; i < pixels.length; i += 4) if (pixels[i + 3] > 0 && pixels[i] < 128) return true;
+                return false; }); }""",
+        timeout=60_000,
+    )
+    assert refused == [], f"the page asked the network for {refused}"
+    page.locator(".jupyter-matplotlib").first.screenshot(path=str(screenshots / "site-08-trackball.png"))
