@@ -299,6 +299,8 @@ class TrackballDemo:
         self.rotation = plotting.IDENTITY_ROTATION
         self.ball = None
         canvas = self.figure.canvas
+        if hasattr(canvas, "toolbar_visible"):  # ipympl: the drag is ours, not pan or zoom
+            canvas.toolbar_visible = canvas.header_visible = canvas.footer_visible = canvas.resizable = False
         canvas.mpl_connect("button_press_event", self.press)
         canvas.mpl_connect("motion_notify_event", self.drag)
         canvas.mpl_connect("button_release_event", self.release)

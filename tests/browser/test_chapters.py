@@ -12,6 +12,7 @@ import uuid
 from pathlib import Path
 
 import pytest
+from mouse import drag_across
 
 ROOT = Path(__file__).resolve().parents[2]
 BROKEN_WIDGET_TEXTS = ("Loading widget", "Error displaying widget", "Model not found")
@@ -131,14 +132,7 @@ def test_a_mouse_drag_turns_the_trackball_object(page, lab, screenshots):
     canvas.scroll_into_view_if_needed()
     page.wait_for_timeout(1000)
     before = canvas.screenshot()
-    box = canvas.bounding_box()
-    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-    page.mouse.move(x, y)
-    page.mouse.down()
-    for step in range(1, 11):
-        page.mouse.move(x + 8 * step, y + 3 * step)
-        page.wait_for_timeout(50)
-    page.mouse.up()
+    drag_across(page, canvas)
     page.wait_for_timeout(2000)  # the kernel redraws and ipympl sends the new image
     assert canvas.screenshot() != before, "dragging did not turn the object"
     assert error_outputs(page) == []

@@ -1,6 +1,8 @@
-"""Presenter mode (make demo): Voilà's index lists every demo, and a demo page responds."""
+"""Presenter mode (make demo): Voilà's index lists every demo, and demo pages respond."""
 
 from pathlib import Path
+
+from mouse import drag_across
 
 ROOT = Path(__file__).resolve().parents[2]
 DEMOS = sorted(p.name for p in (ROOT / "demos").glob("*.ipynb"))
@@ -32,3 +34,22 @@ def test_a_demo_page_hides_the_code_and_its_slider_redraws(page, voila, screensh
         timeout=60_000,
     )
     page.screenshot(path=str(screenshots / "presenter-01.png"))
+
+
+def test_the_trackball_page_turns_the_aircraft_when_dragged(page, voila, screenshots):
+    # ipympl's figures in Voilà: the canvas must render and answer a real mouse drag
+    # here the load event of this page (and only this one) did not come within 2 minutes,
+    # though its figures were drawn and answered: wait for the canvas, not for load
+    page.goto(f"{voila.base}/voila/render/08-trackball.ipynb", wait_until="domcontentloaded", timeout=120_000)
+    canvas = page.locator(".jupyter-matplotlib canvas").first
+    canvas.wait_for(timeout=120_000)
+    canvas.scroll_into_view_if_needed()
+    page.wait_for_timeout(1000)
+    before = canvas.screenshot()
+    drag_across(page, canvas)
+    for _ in range(20):  # the kernel redraws and ipympl sends the new image
+        page.wait_for_timeout(250)
+        if canvas.screenshot() != before:
+            break
+    assert canvas.screenshot() != before, "dragging did not turn the aircraft"
+    page.screenshot(path=str(screenshots / "presenter-08.png"))
