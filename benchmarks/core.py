@@ -2,7 +2,8 @@
 
 Prints one row per operation: the best of a few runs for quatedu, for SciPy (and for
 numpy-quaternion when it is installed), and the ratio SciPy / quatedu (> 1 means
-quatedu is faster). A benchmark, not a test: nothing here asserts.
+quatedu is faster). Then one quaternion per call, as a camera or a trackball makes
+them, in microseconds per call. A benchmark, not a test: nothing here asserts.
 
     python benchmarks/core.py [N]
 """
@@ -104,6 +105,33 @@ def rigid_motion_rows(n):
         print(f"{name:<32} {best_time(function) * 1e3:8.1f}ms")
 
 
+def one_at_a_time_rows(calls=20_000):
+    """One quaternion per call (chapter 7's camera, chapter 8's trackball): µs per call."""
+    y_axis = np.array([0.0, 1.0, 0.0])
+    q, turn = qe.from_axis_angle([1, 2, 3], 0.1), qe.from_axis_angle(y_axis, 1e-3)
+    rq, rturn = Rotation.from_quat(q, scalar_first=True), Rotation.from_quat(turn, scalar_first=True)
+    camera, scipy_orientation = qe.Camera(), [rq]
+
+    def scipy_yaw():  # the same local turn: post-multiply, SciPy keeps it unit
+        scipy_orientation[0] = scipy_orientation[0] * Rotation.from_rotvec(1e-3 * y_axis)
+
+    rows = [
+        ("multiply", lambda: qe.multiply(q, turn), lambda: rq * rturn),
+        ("from_axis_angle", lambda: qe.from_axis_angle(y_axis, 1e-3), lambda: Rotation.from_rotvec(1e-3 * y_axis)),
+        ("rotate", lambda: qe.rotate(q, y_axis), lambda: rq.apply(y_axis)),
+        ("Camera.yaw", lambda: camera.yaw(1e-3), scipy_yaw),
+    ]
+
+    def per_call(function):
+        return best_time(lambda: [function() for _ in range(calls)]) / calls
+
+    print(f"\none quaternion per call, {calls:,} calls; ratio = SciPy / quatedu")
+    print(f"{'operation':<16} {'quatedu':>9} {'SciPy':>9} {'ratio':>7}")
+    for name, ours, theirs in rows:
+        ours_time, theirs_time = per_call(ours), per_call(theirs)
+        print(f"{name:<16} {ours_time * 1e6:7.1f}µs {theirs_time * 1e6:7.1f}µs {theirs_time / ours_time:6.2f}x")
+
+
 def _numpy_quaternion_rows(p, q, v):
     try:
         import quaternion  # numpy-quaternion, optional
@@ -122,3 +150,4 @@ if __name__ == "__main__":
     main(count)
     interpolation_rows(count)
     rigid_motion_rows(count)
+    one_at_a_time_rows()
