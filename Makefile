@@ -26,7 +26,7 @@ site: $(INSTALLED)
 
 # Presenter mode: one page per chapter's demo, code hidden, large type (Voilà on 127.0.0.1).
 demo: $(INSTALLED)
-	$(BIN)/voila --Voila.ip=127.0.0.1 --port=8866 demos
+	$(BIN)/voila --Voila.ip=127.0.0.1 --port=8866 --KernelManager.client_class=quatedu._kernel_client.PatientKernelClient demos
 
 benchmark: $(INSTALLED)
 	$(BIN)/python benchmarks/core.py

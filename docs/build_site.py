@@ -12,7 +12,6 @@ OUTPUT/static/, so that no page needs the network. An index.html lists the chapt
 
 import html
 import json
-import os
 import re
 import shutil
 import subprocess
@@ -20,8 +19,7 @@ import sys
 import tarfile
 from pathlib import Path
 
-DOCS = Path(__file__).resolve().parent
-ROOT = DOCS.parent
+ROOT = Path(__file__).resolve().parent.parent
 CACHE = ROOT / ".site-cache"
 #: npm package, the folder it becomes under static/
 ASSETS = {
@@ -36,6 +34,7 @@ EXPORT_OPTIONS = [
     "--HTMLExporter.widget_renderer_url=static/html-manager/dist/embed-amd.js",
     "--HTMLExporter.mathjax_url=static/mathjax/MathJax.js?config=TeX-AMS_CHTML-full,Safe",
 ]
+PATIENT_CLIENT = "quatedu._kernel_client.PatientKernelClient"
 #: No cell of the course takes more than a few seconds; longer means the execution hung.
 CELL_TIMEOUT_SECONDS = 90
 #: The widget renderer looks a module up with require.js before it tries a CDN: point it here.
@@ -87,13 +86,12 @@ def export(notebook, output):
 
 
 def _nbconvert(notebook, output):
-    # the patient client (docs/patient_kernel_client.py) keeps widget cells from stalling
-    environment = {**os.environ, "PYTHONPATH": os.pathsep.join(filter(None, [str(DOCS), os.environ.get("PYTHONPATH")]))}
+    # the patient client (quatedu/_kernel_client.py) keeps widget cells from stalling
     return subprocess.run(
         [sys.executable, "-m", "jupyter", "nbconvert", "--to", "html", "--execute",
-         f"--ExecutePreprocessor.timeout={CELL_TIMEOUT_SECONDS}", "--KernelManager.client_class=patient_kernel_client.PatientKernelClient",
+         f"--ExecutePreprocessor.timeout={CELL_TIMEOUT_SECONDS}", f"--KernelManager.client_class={PATIENT_CLIENT}",
          f"--output-dir={output}", *EXPORT_OPTIONS, str(notebook)],
-        capture_output=True, text=True, check=False, env=environment,
+        capture_output=True, text=True, check=False,
     )  # fmt: skip
 
 

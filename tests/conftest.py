@@ -107,7 +107,7 @@ def voila(browser, tmp_path_factory):
     env = jupyter_environment(tmp_path_factory.mktemp("voila"))
     port = free_port()
     command = [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
-               str(ROOT / "demos")]
+               "--KernelManager.client_class=quatedu._kernel_client.PatientKernelClient", str(ROOT / "demos")]
     server = Server(command, env, port, "", "/")  # the index; a demo page would run its notebook
     yield server
     server.stop()

@@ -1,4 +1,4 @@
-"""A kernel client for the site build whose shell channel polls in short slices.
+"""Not course material: a Jupyter kernel client whose shell channel polls in short slices.
 
 While nbclient waits for a cell's execute reply on the shell socket, it also mimics
 the cell's Output widgets, and that means *sending* comm messages on the same socket
@@ -8,7 +8,9 @@ timeout although the reply is there (jupyter/nbclient#312). Every widget cell of
 course risks it; about one run in three of chapter 10 met it. Polling in slices of a
 quarter second bounds that wait. Messages and their order are unchanged.
 
-docs/build_site.py selects it with ``--KernelManager.client_class``.
+The static site (docs/build_site.py) and the presenter pages (``make demo``) select
+it with ``--KernelManager.client_class=quatedu._kernel_client.PatientKernelClient``;
+it lives in the package so that both find it wherever the course is installed.
 """
 
 from queue import Empty
