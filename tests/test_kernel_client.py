@@ -1,0 +1,40 @@
+"""The patient kernel client (make site, make demo): replies arrive, deadlines hold."""
+
+import asyncio
+import time
+from queue import Empty
+
+import pytest
+from jupyter_client.manager import AsyncKernelManager
+
+from quatedu._kernel_client import SLICE_SECONDS, PatientKernelClient, SlicedPollChannel
+
+
+def test_it_is_what_the_kernel_manager_hands_out_when_configured():
+    manager = AsyncKernelManager(client_class="quatedu._kernel_client.PatientKernelClient")
+    assert manager.client_factory is PatientKernelClient
+    assert PatientKernelClient().shell_channel_class is SlicedPollChannel
+
+
+def test_a_reply_arrives_and_an_empty_channel_waits_out_its_whole_timeout():
+    async def run():
+        manager = AsyncKernelManager(client_class="quatedu._kernel_client.PatientKernelClient")
+        await manager.start_kernel()
+        client = manager.client()
+        client.start_channels()
+        try:
+            await client.wait_for_ready(timeout=60)
+            request = client.execute("6 * 7")
+            reply = await client.shell_channel.get_msg(timeout=30)
+            while reply["parent_header"].get("msg_id") != request:
+                reply = await client.shell_channel.get_msg(timeout=30)
+            assert reply["content"]["status"] == "ok"
+            start = time.monotonic()
+            with pytest.raises(Empty):
+                await client.shell_channel.get_msg(timeout=3 * SLICE_SECONDS)
+            assert time.monotonic() - start >= 3 * SLICE_SECONDS - 0.01  # slices add up to the timeout
+        finally:
+            client.stop_channels()
+            await manager.shutdown_kernel(now=True)
+
+    asyncio.run(run())
