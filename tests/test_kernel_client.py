@@ -2,6 +2,7 @@
 
 import asyncio
 import time
+from concurrent.futures import ThreadPoolExecutor
 from queue import Empty
 
 import pytest
@@ -37,4 +38,7 @@ def test_a_reply_arrives_and_an_empty_channel_waits_out_its_whole_timeout():
             client.stop_channels()
             await manager.shutdown_kernel(now=True)
 
-    asyncio.run(run())
+    # a thread of its own: in a full run, the browser tests' Playwright keeps an event
+    # loop running in this one, and asyncio.run refuses to start a second
+    with ThreadPoolExecutor(1) as thread:
+        thread.submit(asyncio.run, run()).result()
