@@ -39,7 +39,22 @@ def _finite(values, what):
     return array
 
 
-class Rotation2D:
+class _Composes:
+    """What every transform here shares: ``a * b`` composes any two of them, or one with a
+    numpy matrix or point, through ``_compose``. A subclass catches products of its own
+    kind first and hands the rest to ``super()``.
+    """
+
+    __array_ufunc__ = None  # so that array * transform comes here, not to numpy
+
+    def __mul__(self, other):
+        return _compose(self, other)
+
+    def __rmul__(self, other):
+        return _compose(other, self)
+
+
+class Rotation2D(_Composes):
     """A turn of the plane by ``angle`` radians (counter-clockwise), as Eigen's ``Rotation2D``.
 
     >>> quarter = Rotation2D(np.pi / 2)
@@ -50,7 +65,6 @@ class Rotation2D:
     """
 
     dim = 2
-    __array_ufunc__ = None  # so that array * Rotation2D comes here, not to numpy
 
     def __init__(self, angle):
         self.angle = float(_finite(angle, "the angle"))
@@ -74,16 +88,13 @@ class Rotation2D:
     def __mul__(self, other):
         if isinstance(other, Rotation2D):
             return Rotation2D(self.angle + other.angle)
-        return _compose(self, other)
-
-    def __rmul__(self, other):
-        return _compose(other, self)
+        return super().__mul__(other)
 
     def __repr__(self):
         return f"Rotation2D({self.angle!r})"
 
 
-class AngleAxis:
+class AngleAxis(_Composes):
     """A 3-D turn by ``angle`` radians about ``axis``, as Eigen's ``AngleAxis`` (angle first).
 
     >>> turn = AngleAxis(np.pi / 2, [0, 0, 1])
@@ -92,7 +103,6 @@ class AngleAxis:
     """
 
     dim = 3
-    __array_ufunc__ = None
 
     def __init__(self, angle, axis):
         axis = _finite(axis, "the axis")
@@ -132,25 +142,23 @@ class AngleAxis:
     def __mul__(self, other):
         if isinstance(other, (AngleAxis, Quaternion)):
             return self.quaternion() * _as_quaternion(other)  # as in Eigen: a quaternion
-        return _compose(self, other)
+        return super().__mul__(other)
 
     def __rmul__(self, other):
         if isinstance(other, Quaternion):
             return other * self.quaternion()
-        return _compose(other, self)
+        return super().__rmul__(other)
 
     def __repr__(self):
         return f"AngleAxis({self.angle!r}, {self.axis.tolist()!r})"
 
 
-class Translation:
+class Translation(_Composes):
     """A move by a vector, 2-D or 3-D: ``Translation(1, 2, 3)`` or ``Translation([1, 2, 3])``.
 
     >>> Translation(1, 2) * np.array([10.0, 10.0])
     array([11., 12.])
     """
-
-    __array_ufunc__ = None
 
     def __init__(self, *vector):
         vector = vector[0] if len(vector) == 1 else vector
@@ -166,16 +174,13 @@ class Translation:
     def __mul__(self, other):
         if isinstance(other, Translation):
             return Translation(self.vector + other.vector)
-        return _compose(self, other)
-
-    def __rmul__(self, other):
-        return _compose(other, self)
+        return super().__mul__(other)
 
     def __repr__(self):
         return f"Translation({self.vector.tolist()!r})"
 
 
-class Scaling:
+class Scaling(_Composes):
     """A scaling: uniform, ``Scaling(2.0)``, or per axis, ``Scaling(2, 1)`` / ``Scaling(2, 1, 0.5)``.
 
     A uniform scaling takes the dimension of whatever it is composed with (Eigen's
@@ -184,8 +189,6 @@ class Scaling:
     >>> Scaling(2.0) * np.array([1.0, 2.0, 3.0])
     array([2., 4., 6.])
     """
-
-    __array_ufunc__ = None
 
     def __init__(self, *factors):
         factors = factors[0] if len(factors) == 1 else factors
@@ -210,16 +213,13 @@ class Scaling:
     def __mul__(self, other):
         if isinstance(other, Scaling) and (self.dim is None or other.dim is None or self.dim == other.dim):
             return Scaling(self.factors * other.factors)
-        return _compose(self, other)
-
-    def __rmul__(self, other):
-        return _compose(other, self)
+        return super().__mul__(other)
 
     def __repr__(self):
         return f"Scaling({self.factors.tolist()!r})"
 
 
-class Transform:
+class Transform(_Composes):
     """An affine transform x ↦ A x + b in 2-D or 3-D, as Eigen's ``Transform<…, Affine>``.
 
     ``Transform(dim=3)`` is the identity; ``Transform(matrix, dim)`` takes a d×d linear or a
@@ -232,8 +232,6 @@ class Transform:
     >>> np.round(T.apply_to_direction([1.0, 0.0, 0.0]), 12) + 0.0   # directions do not move
     array([0., 2., 0.])
     """
-
-    __array_ufunc__ = None
 
     def __init__(self, matrix=None, dim=None):
         if matrix is None:
@@ -380,12 +378,6 @@ class Transform:
     def preshear(self, sx, sy):
         """2-D only: self = S * self, with the same S as ``shear``."""
         return self._set(_shear_transform(self, sx, sy) * self)
-
-    def __mul__(self, other):
-        return _compose(self, other)
-
-    def __rmul__(self, other):
-        return _compose(other, self)
 
     def __repr__(self):
         return f"Transform(\n{np.array2string(self._matrix, precision=4, suppress_small=True)})"
