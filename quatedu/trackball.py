@@ -41,6 +41,10 @@ class _Ball:
         x, y = (np.asarray(point, dtype=float) - self.center) / self.radius
         return x, -y  # screen y grows downward
 
+    def _begin(self, point):
+        """The mapped point where a drag starts (ArcBall also picks its axis here)."""
+        return self._map(point)
+
     def push(self, point, time_s=None):
         """The button goes down at ``point``: start a drag from the current rotation."""
         self._previous = self._begin(point)
@@ -160,9 +164,6 @@ class BellTrackball(_Ball):
         z = np.sqrt(1 - d2) if d2 <= 0.5 else 1 / (2 * np.sqrt(d2))
         return np.array([x, y, z])
 
-    def _begin(self, point):
-        return self._map(point)
-
     def _map(self, point):
         return self.surface_point(point)
 
@@ -182,9 +183,6 @@ class NaiveTrackball(_Ball):
     Each move adds its own little turn, and those turns do not commute, so a closed
     mouse loop leaves the object turned: it is not path independent.
     """
-
-    def _begin(self, point):
-        return self._map(point)
 
     def _map(self, point):
         return np.array(self._plane(point))
