@@ -19,6 +19,8 @@ import sys
 import tarfile
 from pathlib import Path
 
+from quatedu._kernel_client import OPTION as PATIENT_CLIENT_OPTION
+
 ROOT = Path(__file__).resolve().parent.parent
 CACHE = ROOT / ".site-cache"
 #: npm package, the folder it becomes under static/
@@ -34,7 +36,6 @@ EXPORT_OPTIONS = [
     "--HTMLExporter.widget_renderer_url=static/html-manager/dist/embed-amd.js",
     "--HTMLExporter.mathjax_url=static/mathjax/MathJax.js?config=TeX-AMS_CHTML-full,Safe",
 ]
-PATIENT_CLIENT = "quatedu._kernel_client.PatientKernelClient"
 #: No cell of the course takes more than a few seconds; longer means the execution hung.
 CELL_TIMEOUT_SECONDS = 90
 #: The widget renderer looks a module up with require.js before it tries a CDN: point it here.
@@ -89,7 +90,7 @@ def _nbconvert(notebook, output):
     # the patient client (quatedu/_kernel_client.py) keeps widget cells from stalling
     return subprocess.run(
         [sys.executable, "-m", "jupyter", "nbconvert", "--to", "html", "--execute",
-         f"--ExecutePreprocessor.timeout={CELL_TIMEOUT_SECONDS}", f"--KernelManager.client_class={PATIENT_CLIENT}",
+         f"--ExecutePreprocessor.timeout={CELL_TIMEOUT_SECONDS}", PATIENT_CLIENT_OPTION,
          f"--output-dir={output}", *EXPORT_OPTIONS, str(notebook)],
         capture_output=True, text=True, check=False,
     )  # fmt: skip

@@ -41,3 +41,8 @@ class PatientKernelClient(AsyncKernelClient):
     """nbclient's usual async client, with the sliced poll on its shell channel."""
 
     shell_channel_class = Type(SlicedPollChannel)
+
+
+#: Its dotted name, and the command-line option that selects it (the Makefile spells it out).
+CLIENT_CLASS = f"{PatientKernelClient.__module__}.{PatientKernelClient.__qualname__}"
+OPTION = f"--KernelManager.client_class={CLIENT_CLASS}"

@@ -104,10 +104,12 @@ def lab(browser, tmp_path_factory):
 @pytest.fixture(scope="session")
 def voila(browser, tmp_path_factory):
     """Voilà serving the presenter demos (``make demo``'s server), on 127.0.0.1."""
+    from quatedu._kernel_client import OPTION as PATIENT_CLIENT_OPTION  # no stalled pages
+
     env = jupyter_environment(tmp_path_factory.mktemp("voila"))
     port = free_port()
     command = [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
-               "--KernelManager.client_class=quatedu._kernel_client.PatientKernelClient", str(ROOT / "demos")]
+               PATIENT_CLIENT_OPTION, str(ROOT / "demos")]
     server = Server(command, env, port, "", "/")  # the index; a demo page would run its notebook
     yield server
     server.stop()

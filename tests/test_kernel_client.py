@@ -3,23 +3,33 @@
 import asyncio
 import time
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 from queue import Empty
 
 import pytest
 from jupyter_client.manager import AsyncKernelManager
 
-from quatedu._kernel_client import SLICE_SECONDS, PatientKernelClient, SlicedPollChannel
+from quatedu._kernel_client import (
+    CLIENT_CLASS,
+    OPTION,
+    SLICE_SECONDS,
+    PatientKernelClient,
+    SlicedPollChannel,
+)
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_it_is_what_the_kernel_manager_hands_out_when_configured():
-    manager = AsyncKernelManager(client_class="quatedu._kernel_client.PatientKernelClient")
+    manager = AsyncKernelManager(client_class=CLIENT_CLASS)
     assert manager.client_factory is PatientKernelClient
     assert PatientKernelClient().shell_channel_class is SlicedPollChannel
+    assert OPTION in (ROOT / "Makefile").read_text(), "make demo must select the patient client"
 
 
 def test_a_reply_arrives_and_an_empty_channel_waits_out_its_whole_timeout():
     async def run():
-        manager = AsyncKernelManager(client_class="quatedu._kernel_client.PatientKernelClient")
+        manager = AsyncKernelManager(client_class=CLIENT_CLASS)
         await manager.start_kernel()
         client = manager.client()
         client.start_channels()
