@@ -28,6 +28,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import ipywidgets
+import matplotlib.legend
 import numpy as np
 import PIL.Image
 
@@ -104,31 +105,150 @@ def _empty(axes):
 
 
 class Layers:
-    """Render a live demo's figure in two layers, redrawing only the layer that changed.
+    """Render a live demo's figure in layers, redrawing only what changed.
 
     The still layer (the figure's and axes' backgrounds, frames, ticks and their labels,
     3-D panes) is rendered once and kept as pixels while the axes' limits, ticks and
-    view stay as they were; each redraw then pastes it and draws only what the drawing
-    function made (lines, surfaces, texts, titles, legends). Text is most of what Agg
-    spends its time on, and most text is tick labels: a redraw costs about half.
+    view stay as they were. The label layer (legends and titles) is kept as pixels too,
+    one patch per legend or title, for as long as what it says and where it stands stay
+    the same. Each redraw then pastes the still layer, draws only what the drawing
+    function made that is new (lines, surfaces, texts, a changed title or legend) and
+    pastes the labels on top. Text is most of what Agg spends its time on: tick labels,
+    legends and titles are nearly all of it.
+
+    A legend placed by ``loc="best"`` is drawn afresh each time, since its place follows
+    the data. Titles are placed again only when their text changes (placing one measures
+    every tick label of its axes, as a whole draw does).
     """
 
     def __init__(self, figure):
         self.figure = figure
         self.still = None
         self.still_key = None
+        self.labels = {}  # a label's key -> (left, top, its pixels)
+        self.titled = {}  # axes -> (what its titles say, where they were placed for it)
 
     def render(self):
+        canvas = self.figure.canvas
         key = _still_key(self.figure)
         if key != self.still_key:
             with _hidden(_moving_artists(self.figure), "animated", True):
-                self.figure.canvas.draw()  # (animated artists are left out)
-            self.still = self.figure.canvas.copy_from_bbox(self.figure.bbox)
+                canvas.draw()  # (animated artists are left out)
+            self.still = canvas.copy_from_bbox(self.figure.bbox)
             self.still_key = key
-        canvas = self.figure.canvas
+            self.labels = {}  # labels stand where their axes put them: draw them again
+            self.titled = {axes: _placed_titles(axes) for axes in self.figure.axes}  # (the draw placed them)
+        renderer = canvas.get_renderer()
+        for axes in self.figure.axes:
+            said, _ = _placed_titles(axes)
+            if self.titled.get(axes, (None,))[0] != said:
+                axes.apply_aspect()
+                axes._update_title_position(renderer)  # what a whole draw does, for this axes alone
+                self.titled[axes] = _placed_titles(axes)
+            for title, place in zip(_titles(axes), self.titled[axes][1]):
+                title.set_position(place)  # (a 3-D axes' set_title lowers it, and its draw raises it again)
+        labels = [(label, key) for label in _labels(self.figure) if (key := _label_key(label)) is not None]
+        for label, key in labels:
+            if key not in self.labels:
+                self.labels[key] = _pixels_of(label, renderer)
         canvas.restore_region(self.still)
-        with _still_parts_hidden(self.figure):
-            self.figure.draw(canvas.get_renderer())
+        with _still_parts_hidden(self.figure), _hidden([label for label, _ in labels], "visible", False), \
+                _titles_where_they_are(self.figure):
+            self.figure.draw(renderer)
+        for _, key in labels:
+            _paste(renderer, *self.labels[key])
+
+
+def _titles(axes):
+    return axes.title, axes._left_title, axes._right_title
+
+
+def _placed_titles(axes):
+    """What an axes' titles say (and how, and along x), and where they stand."""
+    said = tuple((t.get_text(), t.get_position()[0], t.get_fontsize(), t.get_fontweight()) for t in _titles(axes))
+    return said, [title.get_position() for title in _titles(axes)]
+
+
+def _labels(figure):
+    """The legends and titles of a figure: what the label layer may keep as pixels."""
+    for axes in figure.axes:
+        yield from _titles(axes)
+        if axes.get_legend() is not None:
+            yield axes.get_legend()
+    yield from figure.legends
+    if figure._suptitle is not None:
+        yield figure._suptitle
+
+
+def _label_key(label):
+    """What a label's pixels depend on, or None for one drawn afresh (hidden, empty or "best")."""
+    if not label.get_visible():
+        return None
+    if isinstance(label, matplotlib.legend.Legend):
+        if label._loc == 0:  # "best": its place depends on the data
+            return None
+        return ("legend", label._loc, _rounded(label.get_bbox_to_anchor().bounds), label._ncols,
+                *(_look(artist) for artist in _descendants(label)))
+    if not label.get_text():
+        return None
+    return ("text", _look(label), _rounded(label.get_transform().transform(label.get_position())))
+
+
+_LOOKS = ("text", "color", "facecolor", "edgecolor", "linewidth", "linestyle", "marker", "markersize",
+          "markerfacecolor", "markeredgecolor", "alpha", "hatch", "fontsize", "fontfamily", "fontweight",
+          "rotation", "horizontalalignment", "verticalalignment", "sizes", "xydata", "visible")
+
+
+def _look(artist):
+    """How an artist looks, as plain values (numbers rounded, so that equal looks compare equal)."""
+    look = [type(artist).__name__]
+    for name in _LOOKS:
+        getter = getattr(artist, f"get_{name}", None)
+        if getter is not None:
+            value = getter()
+            look.append(_rounded(np.ravel(value)) if isinstance(value, np.ndarray) else repr(value))
+    return tuple(look)
+
+
+def _descendants(artist):
+    for child in artist.get_children():
+        yield child
+        yield from _descendants(child)
+
+
+def _pixels_of(label, renderer):
+    """The label drawn alone on a clear canvas: (left, top, its RGBA pixels)."""
+    renderer.clear()
+    label.draw(renderer)
+    box = label.get_window_extent(renderer)
+    height, width = renderer.height, renderer.width
+    left, right = max(int(np.floor(box.x0)) - 2, 0), min(int(np.ceil(box.x1)) + 2, width)
+    top, bottom = max(height - int(np.ceil(box.y1)) - 2, 0), min(height - int(np.floor(box.y0)) + 2, height)
+    pixels = np.asarray(renderer.buffer_rgba())[top:bottom, left:right].copy()
+    return left, top, pixels
+
+
+def _paste(renderer, left, top, pixels):
+    """Lay a label's pixels over the canvas (Agg's RGBA is not premultiplied: blend by alpha)."""
+    below = np.asarray(renderer.buffer_rgba())[top:top + pixels.shape[0], left:left + pixels.shape[1]]
+    alpha = pixels[..., 3:] / 255.0
+    below[..., :3] = (pixels[..., :3] * alpha + below[..., :3] * (1.0 - alpha) + 0.5).astype(np.uint8)
+
+
+class _titles_where_they_are:
+    """Keep the axes' titles where they were placed for their texts: placing them measures every tick label."""
+
+    def __init__(self, figure):
+        self.figure = figure
+
+    def __enter__(self):
+        self.before = [(axes, axes._autotitlepos) for axes in self.figure.axes]
+        for axes, _ in self.before:
+            axes._autotitlepos = False
+
+    def __exit__(self, *_):
+        for axes, before in self.before:
+            axes._autotitlepos = before
 
 
 def _moving_artists(figure):
