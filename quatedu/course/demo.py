@@ -104,6 +104,10 @@ def _empty(axes):
         axes.set_autoscale_on(True)  # and limits the last call set by hand are free again
 
 
+#: How many labels' pixels a live demo keeps: enough for every label of a frame and a few more.
+LABELS_KEPT = 32
+
+
 class Layers:
     """Render a live demo's figure in layers, redrawing only what changed.
 
@@ -126,7 +130,20 @@ class Layers:
         self.still = None
         self.still_key = None
         self.labels = {}  # a label's key -> (left, top, its pixels)
-        self.titled = {}  # axes -> (what its titles say, where they were placed for it)
+        self.titled = {}  # axes -> (its titles' extents where they start, where they were placed)
+
+    def _place_titles(self, axes, renderer):
+        """Place the axes' titles as a whole draw would, measuring the tick labels only for new extents."""
+        if axes._autotitlepos is False:
+            return  # placed by hand
+        extents = _title_extents(axes, renderer)
+        placed = self.titled.get(axes)
+        if extents is None or placed is None or placed[0] != extents:
+            axes.apply_aspect()
+            axes._update_title_position(renderer)  # what a whole draw does, for this axes alone
+            placed = self.titled[axes] = (extents, [title.get_position() for title in _titles(axes)])
+        for title, place in zip(_titles(axes), placed[1]):
+            title.set_position(place)
 
     def render(self):
         canvas = self.figure.canvas
@@ -137,20 +154,15 @@ class Layers:
             self.still = canvas.copy_from_bbox(self.figure.bbox)
             self.still_key = key
             self.labels = {}  # labels stand where their axes put them: draw them again
-            self.titled = {axes: _placed_titles(axes) for axes in self.figure.axes}  # (the draw placed them)
+            self.titled = {}
         renderer = canvas.get_renderer()
         for axes in self.figure.axes:
-            said, _ = _placed_titles(axes)
-            if self.titled.get(axes, (None,))[0] != said:
-                axes.apply_aspect()
-                axes._update_title_position(renderer)  # what a whole draw does, for this axes alone
-                self.titled[axes] = _placed_titles(axes)
-            for title, place in zip(_titles(axes), self.titled[axes][1]):
-                title.set_position(place)  # (a 3-D axes' set_title lowers it, and its draw raises it again)
+            self._place_titles(axes, renderer)
         labels = [(label, key) for label in _labels(self.figure) if (key := _label_key(label)) is not None]
         for label, key in labels:
-            if key not in self.labels:
-                self.labels[key] = _pixels_of(label, renderer)
+            self.labels[key] = self.labels.pop(key, None) or _pixels_of(label, renderer)  # (the newest last)
+        for key in list(self.labels)[:-LABELS_KEPT]:
+            del self.labels[key]  # a label that says a slider's value would otherwise pile up
         canvas.restore_region(self.still)
         with _still_parts_hidden(self.figure), _hidden([label for label, _ in labels], "visible", False), \
                 _titles_where_they_are(self.figure):
@@ -163,10 +175,21 @@ def _titles(axes):
     return axes.title, axes._left_title, axes._right_title
 
 
-def _placed_titles(axes):
-    """What an axes' titles say (and how, and along x), and where they stand."""
-    said = tuple((t.get_text(), t.get_position()[0], t.get_fontsize(), t.get_fontweight()) for t in _titles(axes))
-    return said, [title.get_position() for title in _titles(axes)]
+def _title_extents(axes, renderer):
+    """Where an axes' titles reach when they start from the top of the axes, as a draw starts them.
+
+    A draw then lifts them clear of what is above the axes (the still layer's business), so
+    titles of the same extents end where they ended before, whatever they say. (With an
+    offset text above the y axis, what they say decides whether they touch it: no key.)
+    """
+    if any(ax.yaxis.offsetText.get_visible() and ax.yaxis.offsetText.get_text() for ax in axes.figure.axes):
+        return None
+    extents = []
+    for title in _titles(axes):
+        title.set_position((title.get_position()[0], 1.0))
+        box = title.get_window_extent(renderer) if title.get_text() else None
+        extents.append(None if box is None else (title.get_position()[0], *_rounded(box.extents)))
+    return tuple(extents)
 
 
 def _labels(figure):

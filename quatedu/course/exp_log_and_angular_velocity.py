@@ -110,16 +110,13 @@ def animate_coning(frames=12):
     return animation
 
 
-def _tight_layout_afresh(fig):
-    """``tight_layout`` from the default margins, so that a redrawn demo lays out as a new figure does.
-
-    (Started from the margins the last call chose, it settles a little elsewhere.)
-    """
-    import matplotlib as mpl
-
-    fig.subplots_adjust(**{side: mpl.rcParams[f"figure.subplot.{side}"]
-                           for side in ("left", "right", "bottom", "top", "wspace", "hspace")})
-    fig.tight_layout()
+#: The margins of the two-panel demos, fixed (as tight_layout chose them) so that a redraw
+#: need not measure every label again to lay the figure out.
+LOG_BRANCH_MARGINS = dict(left=0.08, right=0.98, bottom=0.15, top=0.91, wspace=0.17)
+GYROSCOPE_MARGINS = dict(left=0.08, right=0.98, bottom=0.15, top=0.77, wspace=0.28)
+#: The gyroscope's error axis, fixed: from the rounding floor to beyond the largest error any
+#: method makes (0.89 rad), so that switching method or step shows the error rise or fall.
+ERROR_LIMITS = (ROUNDING_FLOOR / 10, 3.0)
 
 
 # --- the logarithm's branch ----------------------------------------------------------------
@@ -155,9 +152,9 @@ def draw_log_branch(angle_degrees, figure=None):
     curve.plot([angle_degrees], [rotvec[2]], "o", color="tab:blue", ms=10)
     curve.axhline(0, color="0.8", lw=1)
     curve.set(xlabel="angle turned θ (°)", ylabel="z component (rad)", ylim=(-2 * np.pi - 0.3, 2 * np.pi + 0.3),
-              xticks=range(0, 721, 180), title=f"rotation vector: {np.degrees(rotvec[2]):+.0f}° about z")
+              xticks=range(0, 721, 180), title=f"rotation vector: {round(float(np.degrees(rotvec[2]))) + 0:+d}° about z")  # (+ 0: no "-0")
     curve.legend(loc="lower left", fontsize=8)
-    _tight_layout_afresh(fig)
+    fig.subplots_adjust(**LOG_BRANCH_MARGINS)
     return fig
 
 
@@ -193,12 +190,12 @@ def draw_gyroscope(step, method, motion, renormalize=True, figure=None):
     if not renormalize:
         errors.semilogy(t[1:], np.maximum(np.abs(algebra.norm(path[1:]) - 1), ROUNDING_FLOOR), ":", color="k", lw=2,
                         label="| |q| − 1 |, not renormalised")
-    errors.set(xlabel="time (s)", ylabel="attitude error (rad)", xlim=(0, DURATION),
+    errors.set(xlabel="time (s)", ylabel="attitude error (rad)", xlim=(0, DURATION), ylim=ERROR_LIMITS,
                title=f"{method}, step {t[1]:.3f} s\nerror at {DURATION:g} s: {error[-1]:.1e} rad")
     if not renormalize:
-        errors.legend(loc="best", fontsize=9)
+        errors.legend(loc="lower right", fontsize=9)  # (the errors run above: the floor is 1e-16)
     fig.suptitle(f"{motion}: the gyroscope integrated in body axes")
-    _tight_layout_afresh(fig)
+    fig.subplots_adjust(**GYROSCOPE_MARGINS)
     return fig
 
 
