@@ -21,16 +21,16 @@ the tests and benchmarks/widgets.py make headlessly.
 """
 
 import html
-import io
+import struct
 import threading
 import traceback
+import zlib
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import ipywidgets
 import matplotlib.legend
 import numpy as np
-import PIL.Image
 
 #: Dots per inch of a live demo's image: readable on a projector, quick to render and send.
 DEMO_DPI = 80
@@ -345,11 +345,22 @@ def _rounded(values):
 
 
 def png_of_canvas(figure):
-    """What Agg last rendered of the figure, as PNG bytes (never bbox_inches="tight": that renders twice)."""
-    opaque = np.asarray(figure.canvas.buffer_rgba())[..., :3]  # (the figure has no transparency)
-    png = io.BytesIO()
-    PIL.Image.fromarray(np.ascontiguousarray(opaque)).save(png, format="png", compress_level=PNG_COMPRESSION)
-    return png.getvalue()
+    """What Agg last rendered of the figure, as PNG bytes (never bbox_inches="tight": that renders twice).
+
+    Written here rather than by Pillow, which tries five filters on every row: a figure is
+    mostly flat colour, which zlib packs as well unfiltered, in a third of the time.
+    """
+    pixels = np.asarray(figure.canvas.buffer_rgba())[..., :3]  # RGB: the figure has no transparency
+    height, width, _ = pixels.shape
+    rows = np.zeros((height, 1 + 3 * width), np.uint8)  # each row: filter type 0 (none), then its pixels
+    rows[:, 1:] = pixels.reshape(height, -1)
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)  # 8 bits, RGB, deflate, no interlace
+    return b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", header) + _chunk(b"IDAT", zlib.compress(rows, PNG_COMPRESSION)) \
+        + _chunk(b"IEND", b"")
+
+
+def _chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
 
 
 class LiveFigure(ipywidgets.VBox):

@@ -98,7 +98,8 @@ def draw_interpolation(pair, t, shortest=True, figure=None):
     speeds.set_ylim(bottom=0)
     speeds.set_xticks([0, 0.5, 1])
     speeds.yaxis.set_major_locator(plt.MaxNLocator(4))
-    speeds.legend(loc="best", fontsize=9)
+    long_way = not shortest and algebra.dot(q0, q1) < 0  # nlerp's speed spikes where its chord passes near 0
+    speeds.legend(loc="upper right" if long_way else "lower right", fontsize=9)  # (clear of the curves, at every t)
     fig.subplots_adjust(left=0.02, right=0.98, wspace=0.45, bottom=0.13)  # (the 3-D z label clear of |q(t)|)
     return fig
 

@@ -1,6 +1,7 @@
 """Chapter 11, composition order and a quaternion camera: a fly-through, and yaw when looking up."""
 
 import numpy as np
+from matplotlib.collections import LineCollection
 
 from .. import algebra, rotation
 from ..camera import Camera
@@ -39,11 +40,9 @@ def draw_fly_through(yaw, pitch, roll, forward, figure=None):
     """What the camera sees (left) and a map from above (right), for the fly-through demo."""
     camera = fly_through_camera(yaw, pitch, roll, forward)
     fig, (sight, above) = panels(figure, (11, 4.8), None, None)
-    for a, b in camera.project_segments(SCENE_SEGMENTS):
-        sight.plot([a[0], b[0]], [a[1], b[1]], color="tab:blue", lw=1)
+    sight.add_collection(LineCollection(camera.project_segments(SCENE_SEGMENTS), color="tab:blue", lw=1))  # (one artist: quick)
     sight.set(xlim=(-1, 1), ylim=(-0.75, 0.75), aspect="equal", xticks=[], yticks=[], title="the camera's view")
-    for a, b in SCENE_SEGMENTS:
-        above.plot([a[0], b[0]], [a[2], b[2]], color="0.75", lw=0.8)
+    above.add_collection(LineCollection(SCENE_SEGMENTS[..., [0, 2]], color="0.75", lw=0.8))  # the scene seen from above: x, z
     x, _, z = camera.position
     f = camera.forward
     above.plot([x], [z], "o", color="tab:red")

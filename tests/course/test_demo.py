@@ -56,3 +56,20 @@ def test_an_error_in_a_redraw_is_shown_in_the_demo():
     assert widget.renderer.wait(10)
     time.sleep(0.05)
     assert "no positive angles here" in widget.message.value
+
+
+def test_the_demo_png_holds_exactly_the_pixels_agg_rendered():
+    import io
+
+    import numpy as np
+    import PIL.Image
+
+    from quatedu.course.demo import new_figure, png_of_canvas
+
+    figure = new_figure()
+    axes = figure.add_subplot()
+    axes.plot([0, 1], [0, 1], color="tab:orange")
+    axes.set_title("a title")
+    figure.canvas.draw()
+    decoded = np.asarray(PIL.Image.open(io.BytesIO(png_of_canvas(figure))).convert("RGB"))
+    assert np.array_equal(decoded, np.asarray(figure.canvas.buffer_rgba())[..., :3])
