@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import ipywidgets
 import matplotlib.legend
+import matplotlib.table
 import numpy as np
 
 #: Dots per inch of a live demo's image: readable on a projector, quick to render and send.
@@ -89,11 +90,13 @@ def panels(figure, figsize, *projections, width_ratios=None):
             figure.add_subplot(grid[0, n], projection=projection)
     else:
         for axes in figure.axes:
-            _empty(axes)
+            empty(axes)
     return figure, figure.axes[0] if len(projections) == 1 else list(figure.axes)
 
 
-def _empty(axes):
+def empty(axes):
+    """Remove what a drawing put on ``axes`` (lines, collections, patches, texts, images, tables,
+    the legend), keeping its ticks, labels, view and frame: much quicker than ``axes.clear()``."""
     for artist in [*axes.lines, *axes.collections, *axes.patches, *axes.texts, *axes.images, *axes.tables]:
         artist.remove()
     if axes.get_legend() is not None:
@@ -114,7 +117,7 @@ class Layers:
     The still layer (the figure's and axes' backgrounds, frames, ticks and their labels,
     3-D panes) is rendered once and kept as pixels while the axes' limits, ticks and
     view stay as they were. The label layer (legends and titles) is kept as pixels too,
-    one patch per legend or title, for as long as what it says and where it stands stay
+    one patch per legend, table or title, for as long as what it says and where it stands stay
     the same. Each redraw then pastes the still layer, draws only what the drawing
     function made that is new (lines, surfaces, texts, a changed title or legend) and
     pastes the labels on top. Text is most of what Agg spends its time on: tick labels,
@@ -193,12 +196,12 @@ def _title_extents(axes, renderer):
 
 
 def _labels(figure):
-    """The legends and titles of a figure: what the label layer may keep as pixels."""
+    """The legends, tables and titles of a figure: what the label layer may keep as pixels."""
     for axes in figure.axes:
         yield from _titles(axes)
         if axes.get_legend() is not None:
             yield axes.get_legend()
-    yield from figure.legends
+        yield from axes.tables
     if figure._suptitle is not None:
         yield figure._suptitle
 
@@ -207,6 +210,11 @@ def _label_key(label):
     """What a label's pixels depend on, or None for one drawn afresh (hidden, empty or "best")."""
     if not label.get_visible():
         return None
+    if isinstance(label, matplotlib.table.Table):
+        return ("table", label._loc, _rounded(label.axes.bbox.bounds),
+                *((position, cell.get_text().get_text(), _rounded(cell.get_facecolor()), _rounded(cell.get_edgecolor()),
+                   _rounded((cell.get_width(), cell.get_height())), cell.visible_edges)
+                  for position, cell in sorted(label.get_celld().items())))
     if isinstance(label, matplotlib.legend.Legend):
         if label._loc == 0:  # "best": its place depends on the data
             return None

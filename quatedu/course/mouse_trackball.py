@@ -1,12 +1,14 @@
 """Chapter 12, a mouse-driven trackball: drag the aircraft; ArcBall against Bell and a naive mapping."""
 
+import functools
+
 import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import rotation
 from ..rotation import IDENTITY
 from ..trackball import ArcBall, BellTrackball, NaiveTrackball
-from .demo import Demo, panels
+from .demo import Demo, empty, panels
 from .exercise import check, check_choice, check_expression, check_function
 from .kit import bare_3d, body_legend, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
 
@@ -16,7 +18,7 @@ TRACKBALLS = {"ArcBall (Shoemake)": ArcBall, "Bell": BellTrackball, "naive": Nai
 
 def draw_trackball_view(ax, q):
     """The aircraft turned by q, seen as the trackball sees the screen: x right, y up, z at you."""
-    ax.clear()
+    empty(ax)  # (not ax.clear(), which builds its ticks anew: a third of a drag step)
     draw_body(ax, q, label=True)
     rim = np.linspace(0, 2 * np.pi, 100)  # the ball's edge, seen from +z: inside it and outside, a drag turns differently
     ax.plot(np.cos(rim), np.sin(rim), np.zeros_like(rim), color="0.5", ls="--", lw=1, label="the ball's rim")
@@ -26,11 +28,12 @@ def draw_trackball_view(ax, q):
     body_legend(ax, loc="upper center", bbox_to_anchor=(0.5, 0.05), ncol=2, fontsize=8)  # under the view, off the body
 
 
-def draw_mouse_loop(kind, loop_size=60, figure=None):
-    """The rotation left after a closed square mouse loop, for ArcBall, Bell and naive mappings.
+@functools.lru_cache(maxsize=16)
+def mouse_loop(kind, loop_size=60):
+    """The mouse path of a closed square loop of ``loop_size`` pixels, and the rotation it leaves.
 
-    ``kind`` names one of ``quatedu.widgets.TRACKBALLS``; the loop starts and ends at the
-    centre of a ball of radius 100 pixels.
+    The ball (radius 100 pixels, centred at (200, 200)) is pushed at the centre, moved
+    through 20 points along each side and released back at the centre.
     """
     ball = TRACKBALLS[kind]((200, 200), 100)
     corners = [(200, 200), (200 + loop_size, 200), (200 + loop_size, 200 + loop_size), (200, 200 + loop_size), (200, 200)]
@@ -38,7 +41,18 @@ def draw_mouse_loop(kind, loop_size=60, figure=None):
     ball.push(path[0])
     for point in path[1:]:
         ball.move(point)
-    left_over = np.degrees(float(rotation.to_axis_angle(ball.release(path[-1]))[1]))
+    path.flags.writeable = False  # (shared by every call with these arguments)
+    return path, ball.release(path[-1])
+
+
+def draw_mouse_loop(kind, loop_size=60, figure=None):
+    """The rotation left after a closed square mouse loop, for ArcBall, Bell and naive mappings.
+
+    ``kind`` names one of ``quatedu.widgets.TRACKBALLS``; the loop starts and ends at the
+    centre of a ball of radius 100 pixels.
+    """
+    path, turned = mouse_loop(kind, loop_size)
+    left_over = np.degrees(float(rotation.to_axis_angle(turned)[1]))
     fig, (loop_ax, body) = panels(figure, (9, 4.2), None, "3d")
     rim = np.linspace(0, 2 * np.pi, 100)
     loop_ax.plot(200 + 100 * np.cos(rim), 200 + 100 * np.sin(rim), "--", color="0.6", lw=1)
@@ -48,7 +62,7 @@ def draw_mouse_loop(kind, loop_size=60, figure=None):
     loop_ax.text(200 - 71, 200 - 71, "the ball", color="0.4", ha="right", va="bottom", fontsize=9)
     loop_ax.text(195, 195, "start and end", color="tab:red", ha="right", va="bottom", fontsize=9)
     loop_ax.set(xlim=(90, 330), ylim=(330, 90), aspect="equal", title="the mouse goes round and back", xlabel="x (px)", ylabel="y (px, down)")
-    draw_trackball_view(body, ball.rotation)
+    draw_trackball_view(body, turned)
     body.set_title(f"{kind}:\nturned by {left_over:.2f}° at the end")
     return fig
 
