@@ -36,9 +36,9 @@ def draw_near_half_turn(angle_degrees, figure=None):
     else:
         ax.plot([where], [max(naive_here[0], 1e-17)], "o", color="tab:red", label="this angle", **here_style)
     ax.plot([where], [max(shepperd_here[0], 1e-17)], "o", color="tab:blue", label=None if not broken else "this angle", **here_style)
-    ax.xaxis.set_inverted(True)  # (not invert_xaxis: a redraw would flip it back)
     naive_text = "divides by w = 0" if broken else f"{naive_here[0]:.1e}"
-    ax.set(xlabel="180° − angle (degrees)  (180° drawn at 10⁻⁸)", ylabel="|q − q_true|  (0 drawn at 10⁻¹⁷)",
+    ax.set(xlim=(10**2.5, 10**-8.5), ylim=(10**-18, 10),  # fixed, whatever the angle (and 180° − angle falls to the right)
+           xlabel="180° − angle (degrees)  (180° drawn at 10⁻⁸)", ylabel="|q − q_true|  (0 drawn at 10⁻¹⁷)",
            title=f"{angle_degrees:.6g}°: naive {naive_text}, Shepperd {shepperd_here[0]:.1e}".replace("e-", "e−"))
     ax.legend(loc="upper left")
     fig.subplots_adjust(bottom=0.15)  # (room for the two-part axis label)
