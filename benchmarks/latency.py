@@ -38,7 +38,7 @@ from lab import (  # noqa: E402
 )
 from servers import CHROMIUM, CHROMIUM_ARGS, Server, free_port, jupyter_environment, root_flag  # noqa: E402
 
-STEPS = 8
+STEPS = 12
 BURST = 10
 TARGET_MEDIAN_MS, TARGET_WORST_MS = 100, 250
 

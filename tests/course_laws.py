@@ -79,7 +79,7 @@ def assert_demo_layers_look_like_a_whole_redraw(demo):
 def assert_demo_widget(demo):
     widget = demo.widget()
     assert bytes(widget.image.value).startswith(b"\x89PNG")  # the first image is there at once
-    assert len(widget.children) == len(demo.controls()) + 2  # controls, the image, a message line
+    assert len(widget.children) == len(demo.controls()) + 3  # controls, the image, a message line, its style
 
 
 def chapter_laws(chapter, cases):

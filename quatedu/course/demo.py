@@ -35,6 +35,11 @@ import numpy as np
 
 #: Dots per inch of a live demo's image: readable on a projector, quick to render and send.
 DEMO_DPI = 80
+#: The demos' one line of CSS: a slider's handle jumps to a clicked or keyed value, as the picture
+#: does, instead of gliding there for 0.3 s (a glide repaints the page for every frame of it,
+#: on the cores that are drawing the new picture).
+DEMO_STYLE = ("<style>.quatedu-demo .noUi-state-tap .noUi-connect, .quatedu-demo .noUi-state-tap .noUi-origin"
+              " { transition: none; }</style>")
 #: zlib level of the PNG: 1 encodes several times faster than the default, a little larger.
 PNG_COMPRESSION = 1
 
@@ -381,7 +386,8 @@ class LiveFigure(ipywidgets.VBox):
         self.layers = Layers(self.figure)
         self.image = ipywidgets.Image(format="png")
         self.message = ipywidgets.HTML()  # a redraw's error shows here, not in whichever cell runs
-        super().__init__([*controls.values(), self.image, self.message])
+        style = ipywidgets.HTML(DEMO_STYLE, layout=ipywidgets.Layout(display="none"))
+        super().__init__([*controls.values(), self.image, self.message, style])
         self.add_class("quatedu-demo")
         self.render(self.values())  # the first image, now: a page executed without a browser keeps it
         self.renderer = LatestOnly(self.render, on_error=self._show_error)
