@@ -10,9 +10,13 @@ The live demo (``Demo.widget``) is the controls above an ``ipywidgets.Image``. I
 first image is drawn at once, so that a page executed without a browser (nbval,
 nbconvert, papermill, Voilà, the static site) holds it. After that a control's change
 only records the latest values and wakes a render thread, which draws them, renders
-the figure with Agg (``Layers``: the still parts, such as ticks and their labels, are
-kept as pixels and only what moved is drawn again) and sends PNG bytes to the image: a fast drag drops the values it
-had no time for, instead of queueing them. There is no Output widget, no pyplot figure
+the figure with Agg (``Layers``: the still parts, such as ticks and their labels, and
+the legends, tables and titles that say what they said before, are kept as pixels, and
+only what moved is drawn again) and sends PNG bytes to the image: a fast drag drops
+the values it had no time for, instead of queueing them. A drawing function that makes
+the live demo fast keeps its axes' limits and its legends' places fixed (an autoscaled
+limit or a ``loc="best"`` legend follows the data, so it is drawn again every time)
+and draws many like lines as one collection. There is no Output widget, no pyplot figure
 and no ``interactive``, so nothing depends on mimicking Output widgets, which is what
 makes nbclient stall (jupyter/nbclient#312).
 
