@@ -125,7 +125,7 @@ class Layers:
 
     The still layer (the figure's and axes' backgrounds, frames, ticks and their labels,
     3-D panes) is rendered once and kept as pixels while the axes' limits, ticks and
-    view stay as they were. The label layer (legends and titles) is kept as pixels too,
+    view stay as they were. The label layer (legends, tables and titles) is kept as pixels too,
     one patch per legend, table or title, for as long as what it says and where it stands stay
     the same. Each redraw then pastes the still layer, draws only what the drawing
     function made that is new (lines, surfaces, texts, a changed title or legend) and
@@ -133,7 +133,7 @@ class Layers:
     legends and titles are nearly all of it.
 
     A legend placed by ``loc="best"`` is drawn afresh each time, since its place follows
-    the data. Titles are placed again only when their text changes (placing one measures
+    the data. Titles are placed again only when their extents change (placing one measures
     every tick label of its axes, as a whole draw does).
     """
 
@@ -211,6 +211,7 @@ def _labels(figure):
         if axes.get_legend() is not None:
             yield axes.get_legend()
         yield from axes.tables
+    yield from figure.legends
     if figure._suptitle is not None:
         yield figure._suptitle
 
