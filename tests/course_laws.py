@@ -29,6 +29,18 @@ def assert_checker_laws(case, capsys):
     assert "❌" in capsys.readouterr().out
 
 
+def assert_each_slip_named(checker, mistakes, capsys, either_sign=False):
+    """Each of a checker's named slips, ``(wrong, message)``, is refused with its own message.
+
+    With ``either_sign`` (an answer that is a rotation as a quaternion, where −q is the same
+    rotation) the slip's negative is refused with the same message too.
+    """
+    for wrong, message in mistakes:
+        for answer in (wrong, -np.asarray(wrong)) if either_sign else (wrong,):
+            assert checker(answer) is False, f"{checker.__name__} accepted the slip {answer!r}"
+            assert message in capsys.readouterr().out
+
+
 def assert_demo_draws(demo):
     """The demo's drawing function draws something at its defaults and at each extreme."""
     import matplotlib.pyplot as plt

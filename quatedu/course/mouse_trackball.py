@@ -41,8 +41,9 @@ def mouse_loop(kind, loop_size=60):
     ball.push(path[0])
     for point in path[1:]:
         ball.move(point)
-    path.flags.writeable = False  # (shared by every call with these arguments)
-    return path, ball.release(path[-1])
+    turned = ball.release(path[-1])
+    path.flags.writeable = turned.flags.writeable = False  # (shared by every call with these arguments)
+    return path, turned
 
 
 def draw_mouse_loop(kind, loop_size=60, figure=None):

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from course_laws import chapter_laws
+from course_laws import assert_each_slip_named, chapter_laws
 
 from quatedu.course import complex_numbers as chapter
 
@@ -45,9 +45,7 @@ def test_the_figure_changes_with_the_slider():
     ids=lambda x: getattr(x, "__name__", ""),
 )
 def test_each_named_slip_gets_its_own_message(checker, mistakes, capsys):
-    for wrong, message in mistakes:
-        assert checker(wrong) is False
-        assert message in capsys.readouterr().out
+    assert_each_slip_named(checker, mistakes, capsys)
 
 
 def test_slips_and_answers_typed_to_the_printed_precision(capsys):

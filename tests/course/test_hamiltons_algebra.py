@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from course_laws import chapter_laws
+from course_laws import assert_each_slip_named, chapter_laws
 
 from quatedu.course import hamiltons_algebra as chapter
 
@@ -43,9 +43,7 @@ def test_product_highlights_the_table_cell_and_reports_typos():
     ids=lambda x: getattr(x, "__name__", ""),
 )
 def test_each_named_slip_gets_its_own_message(checker, mistakes, capsys):
-    for wrong, message in mistakes:
-        assert checker(wrong) is False
-        assert message in capsys.readouterr().out
+    assert_each_slip_named(checker, mistakes, capsys)
 
 
 def test_norm_accepts_the_printed_precision(capsys):

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from course_laws import chapter_laws
+from course_laws import assert_each_slip_named, chapter_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -47,12 +47,7 @@ def test_rotation_with_a_zero_axis_still_draws():
     ids=lambda x: getattr(x, "__name__", ""),
 )
 def test_each_named_slip_gets_its_own_message(checker, mistakes, about_rotation, capsys):
-    for wrong, message in mistakes:
-        assert checker(wrong) is False
-        assert message in capsys.readouterr().out
-        if about_rotation:
-            assert checker(-np.asarray(wrong)) is False
-            assert message in capsys.readouterr().out
+    assert_each_slip_named(checker, mistakes, capsys, either_sign=about_rotation)
 
 
 def test_degrees_read_as_radians_is_named_in_every_recall_checker(capsys):

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from course_laws import chapter_laws
+from course_laws import assert_each_slip_named, chapter_laws
 
 import quatedu as qe
 from quatedu.course import start_here as chapter
@@ -39,10 +39,7 @@ CASES = [
     ids=lambda x: getattr(x, "__name__", ""),
 )
 def test_each_named_slip_gets_its_own_message_with_either_sign(checker, mistakes, capsys):
-    for wrong, message in mistakes:
-        for sign in (1, -1):
-            assert checker(sign * np.asarray(wrong)) is False
-            assert message in capsys.readouterr().out
+    assert_each_slip_named(checker, mistakes, capsys, either_sign=True)
 
 
 def test_equivalent_right_answers_are_accepted(capsys):
