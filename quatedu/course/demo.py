@@ -12,8 +12,9 @@ nbconvert, papermill, Voilà, the static site) holds it. After that a control's 
 only records the latest values and wakes a render thread, which draws them, renders
 the figure with Agg (``Layers``: the still parts, such as ticks and their labels, and
 the legends, tables and titles that say what they said before, are kept as pixels, and
-only what moved is drawn again) and sends PNG bytes to the image: a fast drag drops
-the values it had no time for, instead of queueing them. A drawing function that makes
+only what moved is drawn again; a legend asked for again as it was is put back, not made
+anew) and sends PNG bytes to the image: a fast drag drops the values it had no time
+for, instead of queueing them. A drawing function that makes
 the live demo fast keeps its axes' limits and its legends' places fixed (an autoscaled
 limit or a ``loc="best"`` legend follows the data, so it is drawn again every time)
 and draws many like lines as one collection. There is no Output widget, no pyplot figure
@@ -33,7 +34,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import ipywidgets
+import matplotlib.figure
 import matplotlib.legend
+import matplotlib.legend_handler
 import matplotlib.table
 import numpy as np
 
@@ -96,7 +99,8 @@ def panels(figure, figsize, *projections, width_ratios=None):
         figure.set_size_inches(figsize)
         grid = figure.add_gridspec(1, len(projections), width_ratios=width_ratios)
         for n, projection in enumerate(projections):
-            figure.add_subplot(grid[0, n], projection=projection)
+            keep_legends(figure.add_subplot(grid[0, n], projection=projection))
+        keep_legends(figure)
     else:
         for axes in figure.axes:
             empty(axes)
@@ -114,6 +118,66 @@ def empty(axes):
     if axes.name != "3d":  # (every 3-D drawing sets its limits: autoscaling them would be wasted)
         axes.relim()  # forget the old data's extent: the next plot autoscales afresh
         axes.set_autoscale_on(True)  # and limits the last call set by hand are free again
+
+
+def keep_legends(owner):
+    """Let ``owner`` (an axes or a figure) hand back the legend its last drawing made, if the new one is alike.
+
+    A redraw empties the axes and calls ``legend(...)`` again. When the legend it asks for
+    has the same entries (labels, and handles that look the same, wherever their data are)
+    and the same options as the one the last drawing made, that legend is put back instead
+    of a new one: making a legend builds an artist for every entry and measures every text,
+    a few milliseconds of each frame. Called by ``panels`` on the axes and figure it makes.
+    """
+    make = type(owner).legend.__get__(owner)  # matplotlib's own legend, bound to owner
+    kept = {}
+
+    def legend(*args, **options):
+        handles, labels, rest = matplotlib.legend._parse_legend_args(
+            owner.axes if isinstance(owner, matplotlib.figure.Figure) else [owner], *args, **options)
+        key = (tuple(labels), tuple(_handle_look(h) for h in handles), _plain(rest))
+        old = kept.get(key)
+        if old is None:
+            kept.clear()  # (only the latest is worth keeping)
+            kept[key] = old = make(handles, labels, **rest)
+        elif not _attached(old, owner):
+            _attach(old, owner)
+        return old
+
+    owner.legend = legend
+
+
+def _handle_look(handle):
+    """How a legend entry's handle looks (its data do not matter: the legend draws its own sample)."""
+    if isinstance(handle, tuple | list):
+        return tuple(_handle_look(h) for h in handle)
+    return _look(handle, skip=("xydata",))
+
+
+def _plain(options):
+    return tuple((name, _rounded(np.ravel(value)) if isinstance(value, np.ndarray)
+                  else _plain(value) if isinstance(value, dict)
+                  else repr(sorted(vars(value).items())) if isinstance(value, matplotlib.legend_handler.HandlerBase)
+                  else repr(value))
+                 for name, value in sorted(options.items(), key=lambda item: repr(item[0])))
+
+
+def _attached(legend, owner):
+    return legend in owner.legends if isinstance(owner, matplotlib.figure.Figure) else owner.get_legend() is legend
+
+
+def _attach(legend, owner):
+    """Put a removed legend back where ``legend()`` puts a new one (``remove`` unset its figure and axes)."""
+    if isinstance(owner, matplotlib.figure.Figure):
+        legend.set_figure(owner)
+        owner.legends.append(legend)
+        legend._remove_method = owner.legends.remove
+    else:
+        legend.axes = owner
+        legend.set_figure(owner.get_figure(root=False))
+        owner.legend_ = legend
+        legend._remove_method = owner._remove_legend
+    legend.stale = True
 
 
 #: How many labels' pixels a live demo keeps: enough for every label of a frame and a few more.
@@ -237,13 +301,16 @@ def _label_key(label):
 
 _LOOKS = ("text", "color", "facecolor", "edgecolor", "linewidth", "linestyle", "marker", "markersize",
           "markerfacecolor", "markeredgecolor", "alpha", "hatch", "fontsize", "fontfamily", "fontweight",
-          "rotation", "horizontalalignment", "verticalalignment", "sizes", "xydata", "visible")
+          "rotation", "horizontalalignment", "verticalalignment", "sizes", "xydata", "visible", "fillstyle",
+          "markeredgewidth", "drawstyle", "dash_capstyle", "solid_capstyle", "label")
 
 
-def _look(artist):
+def _look(artist, skip=()):
     """How an artist looks, as plain values (numbers rounded, so that equal looks compare equal)."""
     look = [type(artist).__name__]
     for name in _LOOKS:
+        if name in skip:
+            continue
         getter = getattr(artist, f"get_{name}", None)
         if getter is not None:
             value = getter()

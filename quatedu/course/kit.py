@@ -83,7 +83,7 @@ def draw_body(ax, q, alpha=1.0, axes_length=1.3, label=None):
 def body_legend(ax, legend_ax=None, **options):
     """A legend of ax's labelled artists, the body's three axes in one entry "body x, y, z".
 
-    One entry, not three: every legend text is drawn on every redraw of a live demo.
+    One entry, not three: a short legend is quicker to make, to draw and to read.
     """
     from matplotlib.legend_handler import HandlerTuple
 

@@ -96,7 +96,7 @@ def draw_shadows(angle_degrees=120.0, azimuth_degrees=30.0, figure=None):
         fraction = (far - 0) / shadow if shadow else 1.0  # how far along the ray to draw
         flat.plot([0, far], [-1, -1 + fraction], color="gold", lw=1.5, label="ray from −1")
         if abs(shadow) <= LIMIT:
-            flat.plot([shadow], [0], "o", color="tab:blue", ms=9, label=f"shadow {shadow:+.3f}")
+            flat.plot([shadow], [0], "o", color="tab:blue", ms=9, label="shadow on w = 0")  # (its value is in the title)
     flat.plot([on_circle[1]], [on_circle[0]], "o", color="tab:red", ms=9, label="the point")
     flat.text(0.05, 1.08, "1", fontsize=12)
     flat.set(xlim=(-LIMIT, LIMIT), ylim=(-1.4, 1.4), aspect="equal", xlabel="x", ylabel="w")

@@ -73,3 +73,58 @@ def test_the_demo_png_holds_exactly_the_pixels_agg_rendered():
     figure.canvas.draw()
     decoded = np.asarray(PIL.Image.open(io.BytesIO(png_of_canvas(figure))).convert("RGB"))
     assert np.array_equal(decoded, np.asarray(figure.canvas.buffer_rgba())[..., :3])
+
+
+def _legend_drawing(colour="tab:orange", label="the path", where="upper left"):
+    from quatedu.course.demo import panels
+
+    def draw(t, figure=None):
+        figure, (left, right) = panels(figure, (8, 4), None, "3d")
+        left.plot([0, t], [0, t], color=colour, label=label)  # the data move, the entry does not
+        left.legend(loc=where)
+        right.plot([0, t], [0, 1], [0, 1], color="k", label="an edge")
+        right.set(xlim=(0, 1), ylim=(0, 1), zlim=(0, 1))  # (a 3-D redraw sets its limits)
+        for legend in list(figure.legends):  # a figure's legends outlive its axes' contents: go
+            legend.remove()
+        figure.legend(loc="lower center")
+        return figure
+
+    return draw
+
+
+def _pixels(figure):
+    import numpy as np
+
+    figure.canvas.draw()
+    return np.asarray(figure.canvas.buffer_rgba()).copy()
+
+
+def test_a_redraw_puts_back_the_legend_it_asks_for_again():
+    import numpy as np
+
+    from quatedu.course.demo import new_figure
+
+    draw = _legend_drawing()
+    used = draw(0.2, figure=new_figure())
+    legend, figure_legend = used.axes[0].get_legend(), used.legends[0]
+    draw(0.7, figure=used)
+    assert used.axes[0].get_legend() is legend and used.legends == [figure_legend]
+    assert legend.axes is used.axes[0] and legend.get_figure(root=False) is used
+    assert np.array_equal(_pixels(used), _pixels(draw(0.7, figure=new_figure())))
+    used.axes[0].get_legend().remove()  # a kept legend can still be removed, as any other
+    assert used.axes[0].get_legend() is None
+
+
+def test_a_legend_that_would_say_or_look_different_is_made_anew():
+    import numpy as np
+
+    from quatedu.course.demo import new_figure
+
+    used = new_figure()
+    for changed in [{"colour": "tab:blue"}, {"label": "another path"}, {"where": "lower right"}]:
+        _legend_drawing()(0.5, figure=used)
+        before = used.axes[0].get_legend()
+        draw = _legend_drawing(**changed)
+        draw(0.5, figure=used)
+        assert used.axes[0].get_legend() is not before, changed
+        assert np.array_equal(_pixels(used), _pixels(draw(0.5, figure=new_figure()))), changed
