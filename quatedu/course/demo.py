@@ -329,7 +329,7 @@ def _pixels_of(label, renderer):
     renderer.clear()
     label.draw(renderer)
     box = label.get_window_extent(renderer)
-    height, width = renderer.height, renderer.width
+    height, width = int(renderer.height), int(renderer.width)
     left, right = max(int(np.floor(box.x0)) - 2, 0), min(int(np.ceil(box.x1)) + 2, width)
     top, bottom = max(height - int(np.ceil(box.y1)) - 2, 0), min(height - int(np.floor(box.y0)) + 2, height)
     pixels = np.asarray(renderer.buffer_rgba())[top:bottom, left:right].copy()

@@ -138,11 +138,11 @@ def draw_log_branch(angle_degrees, figure=None):
     circle.plot(np.cos(around), np.sin(around), color="0.6", lw=1)
     half = np.arctan2(q[3], q[0])  # the signed arc from 1 to q; log q = half · k (for q = −1, log picks the axis i)
     arc = np.linspace(0, half, 40)
-    circle.plot(np.cos(arc), np.sin(arc), color="tab:orange", lw=4, label=f"log q: {abs(half):.2f} rad (≤ π)")
+    circle.plot(np.cos(arc), np.sin(arc), color="tab:orange", lw=4, label="log q: the arc from 1 (≤ π)")
     circle.plot(q[0], q[3], "o", color="k", ms=10, label="q")
     circle.plot(-q[0], -q[3], "o", mfc="white", mec="k", ms=10, label="−q (same rotation)")
     circle.set(xlim=(-1.25, 1.25), ylim=(-1.25, 1.25), xlabel="w", ylabel="z", aspect="equal",
-               title=f"q = exp(θ k / 2), θ = {angle_degrees:.0f}°")
+               title=f"q = exp(θ k / 2), θ = {angle_degrees:.0f}°: |log q| = {abs(half):.2f} rad")
     circle.legend(loc="lower left", fontsize=8)
     angles = np.linspace(0, 720, 145)
     turns = rotation.from_axis_angle(Z, np.deg2rad(angles))

@@ -123,15 +123,16 @@ def draw_twist_limit(yaw, pitch, roll, limit, figure=None):
               labels=["requested", "twist limited", "the arm's axis (nose)"],
               handler_map={tuple: HandlerTuple(ndivide=None)}, loc="upper left", fontsize="small")
     allowed = np.linspace(-np.radians(limit), np.radians(limit), 60)
-    dial.fill_between(allowed, 0, 1, color="tab:green", alpha=0.2, label=f"allowed: ±{limit:.0f}°")
-    dial.plot([angle, angle], [0, 1], color="0.5", ls="--", lw=2, label=f"twist requested {_signed_degrees(angle)}")
-    dial.plot([clamped, clamped], [0, 0.9], color="tab:red", lw=3, label=f"twist allowed {_signed_degrees(clamped)}")
+    dial.fill_between(allowed, 0, 1, color="tab:green", alpha=0.2, label="allowed range")
+    dial.plot([angle, angle], [0, 1], color="0.5", ls="--", lw=2, label="twist requested")
+    dial.plot([clamped, clamped], [0, 0.9], color="tab:red", lw=3, label="twist allowed")
     dial.set_rticks([])
     ticks = np.arange(0, 360, 45)
     dial.set_xticks(np.radians(ticks), [f"{t if t <= 180 else t - 360}°" for t in ticks])  # signed twist angles
     dial.set_xlim(0, 2 * np.pi)  # the whole dial, as a new polar axes has it (a redraw's are autoscaled)
     dial.set_ylim(0, 1)
-    dial.set_title("twist about the nose")
+    dial.set_title(f"twist about the nose: requested {_signed_degrees(angle)},\n"
+                   f"allowed {_signed_degrees(clamped)} (limit ±{limit:.0f}°)")  # (the legend names, the title counts)
     dial.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=2, fontsize="small")
     return fig
 
