@@ -6,7 +6,9 @@ control (a slider by one arrow key, a dropdown to its next option, a text box to
 quaternion and Enter) STEPS times, and time each step from the key or change event to
 the moment the demo's image has been replaced, decoded and painted. Then a drag: BURST
 arrow keys 20 ms apart, timed from the last key to the last new image (a backlog would
-show here as a time that grows with BURST). Prints a table of medians and worsts.
+show here as a time that grows with BURST). On chapter 12's trackball (an ipympl canvas)
+STEPS steps of a mouse drag, each from the mousemove to the next picture drawn on the
+canvas, painted. Prints a table of medians and worsts.
 Targets: median ≤ 100 ms, worst ≤ 250 ms. A benchmark, not a test.
 
     python benchmarks/latency.py [chapter or page names...]     (make latency)
@@ -63,6 +65,68 @@ _BURST = """async ([demo, presses, quietMs]) => {
 }"""
 
 
+# Installed once per page: when each visible ipympl canvas last had a new picture drawn on it
+_WATCH_CANVASES = """() => {
+  if (window.__canvasDrawn) return;
+  window.__canvasDrawn = new Map();
+  const drawImage = CanvasRenderingContext2D.prototype.drawImage;
+  CanvasRenderingContext2D.prototype.drawImage = function (...args) {
+    const result = drawImage.apply(this, args);
+    if (this.canvas.isConnected) window.__canvasDrawn.set(this.canvas, performance.now());
+    return result;
+  };
+}"""
+
+# One step of a mouse drag on an ipympl canvas (the button already down): from the mousemove
+# to the next picture drawn on that canvas, painted
+_ARM_DRAG = """canvas => {
+  window.__dragDone = new Promise(resolve => {
+    let start = null;
+    const drawnBefore = window.__canvasDrawn.get(canvas);
+    canvas.parentElement.addEventListener('mousemove', () => { if (start === null) start = performance.now(); },
+                                          {capture: true, once: true});
+    const poll = () => {
+      const drawn = window.__canvasDrawn.get(canvas);
+      if (start !== null && drawn !== drawnBefore && drawn > start) {
+        requestAnimationFrame(() => resolve(performance.now() - start));
+      } else if (start !== null && performance.now() - start > 30000) { resolve(null); }
+      else { setTimeout(poll, 2); }
+    };
+    poll();
+  });
+}"""
+
+
+def measure_drags(page, where):
+    """The ipympl canvases of the page (chapter 12's trackball): STEPS mouse-drag steps each."""
+    rows = []
+    page.evaluate(_WATCH_CANVASES)
+    # each figure's picture is the first canvas of its canvas div (the second, on top, takes the mouse)
+    canvases = page.locator(".jupyter-matplotlib-canvas-div > canvas:first-child").all()
+    for number, canvas in enumerate(canvases, 1):
+        canvas.scroll_into_view_if_needed()
+        page.wait_for_timeout(500)
+        box = canvas.bounding_box()
+        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        page.mouse.move(x, y)
+        page.mouse.down()
+        times = []
+        for n in range(STEPS):
+            page.evaluate(_ARM_DRAG, canvas.element_handle())
+            page.mouse.move(x + 6 * (n + 1), y + 2 * (n + 1))
+            times.append(page.evaluate("() => window.__dragDone"))
+            page.wait_for_timeout(300)  # past ipympl's 33 ms throttle of mouse moves
+        page.mouse.up()
+        page.wait_for_timeout(500)
+        before = canvas.evaluate("c => window.__canvasDrawn.get(c)")
+        page.wait_for_timeout(1000)
+        if canvas.evaluate("c => window.__canvasDrawn.get(c)") != before:  # its times would mean nothing
+            print(f"{where}: the canvas keeps drawing with the mouse still", flush=True)
+        rows.append((where, number, "drag", times, None))
+        print(_row(rows[-1]), flush=True)
+    return rows
+
+
 def measure(page, where):
     rows = []
     for number, demo in enumerate(demos(page), 1):
@@ -103,6 +167,7 @@ def chapters(page, names):
             open_notebook(page, lab, name)
             run_all(page)
             measure(page, f"notebooks/{name}")
+            measure_drags(page, f"notebooks/{name}")
             shut_down_kernel(page)
     finally:
         lab.stop()
@@ -119,6 +184,7 @@ def presenter_pages(page, names):
             page.locator(".quatedu-demo img.widget-image").first.wait_for(timeout=120_000)
             page.wait_for_timeout(1000)
             measure(page, f"demos/{name} (Voilà)")
+            measure_drags(page, f"demos/{name} (Voilà)")
             page.goto("about:blank")  # Voilà stops the page's kernel
     finally:
         voila.stop()

@@ -39,6 +39,7 @@ import matplotlib.legend
 import matplotlib.legend_handler
 import matplotlib.table
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 
 #: Dots per inch of a live demo's image: readable on a projector, quick to render and send.
 DEMO_DPI = 80
@@ -75,7 +76,6 @@ class Demo:
 
 def new_figure(dpi=DEMO_DPI):
     """A figure drawn by Agg alone: pyplot never sees it, so no backend displays it by itself."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
     figure = Figure(dpi=dpi)
@@ -226,7 +226,7 @@ class Layers:
         key = _still_key(self.figure)
         if key != self.still_key:
             with _hidden(_moving_artists(self.figure), "animated", True):
-                canvas.draw()  # (animated artists are left out)
+                FigureCanvasAgg.draw(canvas)  # (animated artists are left out; Agg's own draw, whatever the canvas)
             self.still = canvas.copy_from_bbox(self.figure.bbox)
             self.still_key = key
             self.labels = {}  # labels stand where their axes put them: draw them again
@@ -245,6 +245,9 @@ class Layers:
             self.figure.draw(renderer)
         for _, key in labels:
             _paste(renderer, *self.labels[key])
+        # What the canvas shows is the figure as it is. (Hiding and showing its parts marked it stale:
+        # a pyplot figure in interactive mode, such as an ipympl canvas, would ask to be drawn again.)
+        self.figure.stale = False
 
 
 def _titles(axes):

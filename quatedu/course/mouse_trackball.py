@@ -1,6 +1,7 @@
 """Chapter 12, a mouse-driven trackball: drag the aircraft; ArcBall against Bell and a naive mapping."""
 
 import functools
+import threading
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -8,7 +9,7 @@ import numpy as np
 from .. import rotation
 from ..rotation import IDENTITY
 from ..trackball import ArcBall, BellTrackball, NaiveTrackball
-from .demo import Demo, empty, panels
+from .demo import Demo, LatestOnly, Layers, empty, panels
 from .exercise import check, check_choice, check_expression, check_function
 from .kit import bare_3d, body_legend, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
 
@@ -80,6 +81,10 @@ class TrackballDemo:
     Mouse events arrive in figure pixels with y growing upward; the trackballs take
     screen points with y growing downward, so y is flipped here, once. "spin on" turns
     the aircraft on by the angular velocity the last drag left, for one second.
+
+    A drag step draws on a thread of its own (``demo.LatestOnly``) and sends the picture
+    at once: a fast drag drops the attitudes it had no time for, and never waits for a
+    second trip to the browser and back (``draw_idle``'s).
     """
 
     def __init__(self, kind="ArcBall (Shoemake)"):
@@ -97,15 +102,23 @@ class TrackballDemo:
         canvas = self.figure.canvas
         if hasattr(canvas, "toolbar_visible"):  # ipympl: the drag is ours, not pan or zoom
             canvas.toolbar_visible = canvas.header_visible = canvas.footer_visible = canvas.resizable = False
+        if hasattr(canvas.toolbar, "_id_drag"):  # its x, y, z readout goes to the hidden footer: a message a move
+            canvas.mpl_disconnect(canvas.toolbar._id_drag)
+        self.layers = Layers(self.figure)
+        self._drawing = threading.Lock()  # one draw at a time: the drag's thread, or the browser's ask
+        canvas.draw = self._draw_in_layers
+        self.figure.stale_callback = None  # (pyplot's would ask the browser for a second draw of each step)
+        self.renderer = LatestOnly(self._show)
         canvas.mpl_connect("button_press_event", self.press)
         canvas.mpl_connect("motion_notify_event", self.drag)
         canvas.mpl_connect("button_release_event", self.release)
-        self.redraw()
+        draw_trackball_view(self.axes, self.rotation)  # the first picture, now (the canvas draws it when shown)
 
     def _screen_point(self, event):
         return (event.x, self.figure.bbox.height - event.y)
 
     def press(self, event):
+        self.axes.button_pressed = None  # (else mplot3d's own drag handler asks for a draw of every move)
         width, height = self.figure.bbox.width, self.figure.bbox.height
         self.ball = TRACKBALLS[self.kind.value]((width / 2, height / 2), 0.45 * min(width, height), initial=self.rotation)
         self.ball.push(self._screen_point(event))
@@ -127,8 +140,27 @@ class TrackballDemo:
             self.redraw()
 
     def redraw(self):
-        draw_trackball_view(self.axes, self.rotation)
-        self.figure.canvas.draw_idle()
+        self.renderer.submit(self.rotation)
+
+    def _show(self, q):
+        with self._drawing:
+            draw_trackball_view(self.axes, q)
+        self.figure.canvas.draw()
+
+    def _draw_in_layers(self):
+        """The canvas's draw, keeping as pixels what did not move: a drag step redraws only the aircraft.
+
+        What ipympl's draw does (Agg renders, then the changed pixels go to the browser),
+        with ``demo.Layers`` doing the render.
+        """
+        canvas = self.figure.canvas
+        with self._drawing:
+            canvas._png_is_old = True  # (webagg's flag: there are new pixels to send)
+            try:
+                self.layers.render()
+            finally:
+                if hasattr(getattr(canvas, "manager", None), "refresh_all"):
+                    canvas.manager.refresh_all()
 
     def _ipython_display_(self):
         """The controls, then the live figure, each displayed on its own.

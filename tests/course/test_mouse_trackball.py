@@ -51,6 +51,27 @@ def test_trackball_demo_turns_the_aircraft_on_a_real_matplotlib_drag():
     demo.spin(0.1)
 
 
+def test_trackball_canvas_draws_in_layers_and_looks_like_a_whole_render():
+    from matplotlib.backend_bases import MouseButton, MouseEvent
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    demo = chapter.TrackballDemo()
+    canvas = demo.figure.canvas
+    x, y = demo.figure.bbox.width / 2, demo.figure.bbox.height / 2
+    MouseEvent("button_press_event", canvas, x, y, button=MouseButton.LEFT)._process()
+    canvas.draw()  # the first: the still layer is rendered
+    for step in range(1, 6):
+        MouseEvent("motion_notify_event", canvas, x + 15 * step, y + 5 * step, button=MouseButton.LEFT)._process()
+        assert demo.renderer.wait(10)  # the drag step is drawn on its own thread
+        canvas.draw()  # as ipympl does when the browser asks for the picture
+        assert demo.layers.still_key is not None  # it went through the layers
+        assert not demo.figure.stale  # else interactive pyplot asks for a draw again, and again
+        layered = np.asarray(canvas.buffer_rgba()).astype(int)
+        FigureCanvasAgg.draw(canvas)  # the whole figure, from nothing
+        whole = np.asarray(canvas.buffer_rgba()).astype(int)
+        assert np.mean(np.abs(layered - whole).max(axis=-1) > 40) < 0.002, f"drag step {step}"
+
+
 def test_loop_prediction_reveals_the_answer(capsys):
     assert chapter.check_most_turned_after_a_loop("b") is True
     assert chapter.check_most_turned_after_a_loop("a") is False
@@ -86,3 +107,25 @@ def test_closed_loop_angle_accepts_a_full_turn_and_stays_quiet_untried(capsys):
     assert chapter.check_closed_loop_angle(...) is None
     assert chapter.check_closed_loop_angle("none") is False
     assert chapter.check_closed_loop_angle(None) is False
+
+
+def test_a_drag_step_sends_one_picture_and_asks_for_no_second_draw():
+    # mplot3d's own drag handler, and pyplot's stale figure, would each ask the browser for
+    # another draw of every step (ipympl's draw_idle): a second render and a second trip
+    import matplotlib.pyplot as plt
+    from matplotlib.backend_bases import MouseButton, MouseEvent
+
+    demo = chapter.TrackballDemo()
+    canvas = demo.figure.canvas
+    asked, drawn = [], []
+    canvas.draw_idle = lambda *args, **kwargs: asked.append(1)
+    draw = canvas.draw
+    canvas.draw = lambda: (drawn.append(1), draw())
+    x, y = demo.figure.bbox.width / 2, demo.figure.bbox.height / 2
+    with plt.ion():  # as under %matplotlib widget
+        MouseEvent("button_press_event", canvas, x, y, button=MouseButton.LEFT)._process()
+        for step in range(1, 4):
+            MouseEvent("motion_notify_event", canvas, x + 15 * step, y, button=MouseButton.LEFT)._process()
+            assert demo.renderer.wait(10)
+    assert asked == []
+    assert 1 <= len(drawn) <= 3  # one per step at most (a fast drag may drop some)
