@@ -29,6 +29,7 @@ import html
 import struct
 import threading
 import traceback
+import weakref
 import zlib
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -295,12 +296,17 @@ def _label_key(label):
     if isinstance(label, matplotlib.legend.Legend):
         if label._loc == 0:  # "best": its place depends on the data
             return None
-        return ("legend", label._loc, _rounded(label.get_bbox_to_anchor().bounds), label._ncols,
-                *(_look(artist) for artist in _descendants(label)))
+        if label not in _LEGEND_LOOKS:
+            _LEGEND_LOOKS[label] = tuple(_look(artist) for artist in _descendants(label))
+        return ("legend", label._loc, _rounded(label.get_bbox_to_anchor().bounds), label._ncols, *_LEGEND_LOOKS[label])
     if not label.get_text():
         return None
     return ("text", _look(label), _rounded(label.get_transform().transform(label.get_position())))
 
+
+#: How each legend's entries look, taken once: a legend is made whole by ``legend()`` (and put back
+#: whole by ``keep_legends``); none of the course's drawings changes one afterwards.
+_LEGEND_LOOKS = weakref.WeakKeyDictionary()
 
 _LOOKS = ("text", "color", "facecolor", "edgecolor", "linewidth", "linestyle", "marker", "markersize",
           "markerfacecolor", "markeredgecolor", "alpha", "hatch", "fontsize", "fontfamily", "fontweight",
@@ -342,8 +348,8 @@ def _pixels_of(label, renderer):
 def _paste(renderer, left, top, pixels):
     """Lay a label's pixels over the canvas (Agg's RGBA is not premultiplied: blend by alpha)."""
     below = np.asarray(renderer.buffer_rgba())[top:top + pixels.shape[0], left:left + pixels.shape[1]]
-    alpha = pixels[..., 3:] / 255.0
-    below[..., :3] = (pixels[..., :3] * alpha + below[..., :3] * (1.0 - alpha) + 0.5).astype(np.uint8)
+    alpha = pixels[..., 3:].astype(np.uint16)  # (in integers: 255 · 255 fits in 16 bits)
+    below[..., :3] = ((pixels[..., :3] * alpha + below[..., :3] * (255 - alpha) + 127) // 255).astype(np.uint8)
 
 
 class _titles_where_they_are:
@@ -438,10 +444,11 @@ def png_of_canvas(figure):
     Written here rather than by Pillow, which tries five filters on every row: a figure is
     mostly flat colour, which zlib packs as well unfiltered, in a third of the time.
     """
-    pixels = np.asarray(figure.canvas.buffer_rgba())[..., :3]  # RGB: the figure has no transparency
+    pixels = np.asarray(figure.canvas.buffer_rgba())
     height, width, _ = pixels.shape
-    rows = np.zeros((height, 1 + 3 * width), np.uint8)  # each row: filter type 0 (none), then its pixels
-    rows[:, 1:] = pixels.reshape(height, -1)
+    rows = np.empty((height, 1 + 3 * width), np.uint8)  # each row: filter type 0 (none), then its pixels
+    rows[:, 0] = 0
+    rows[:, 1:].reshape(height, width, 3)[...] = pixels[..., :3]  # RGB (no transparency), copied once
     header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)  # 8 bits, RGB, deflate, no interlace
     return b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", header) + _chunk(b"IDAT", zlib.compress(rows, PNG_COMPRESSION)) \
         + _chunk(b"IEND", b"")
