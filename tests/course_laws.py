@@ -69,17 +69,23 @@ def assert_demo_redraws_in_place(demo):
     for values in [*calls, calls[0]]:
         demo.draw(**values, figure=used)
     assert np.array_equal(pixels(used), pixels(fresh)), "redrawing into a used figure changed the picture"
+    if demo.picture is not None:  # and its widget, moving only what moves, shows each call as drawn afresh
+        widget = demo.widget()
+        for values in [*calls, calls[0]]:
+            widget.render(values)
+            assert np.array_equal(pixels(widget.figure), pixels(demo.draw(**values, figure=new_figure()))), \
+                f"show() left the picture unlike a fresh draw at {values}"
 
 
 def assert_demo_layers_look_like_a_whole_redraw(demo):
-    """The live demo's two-layer render (still parts kept as pixels) matches a whole render."""
-    from quatedu.course.demo import Layers, new_figure
+    """The live demo, as its widget renders it (in layers, through its picture's ``show``
+    while only moving controls change), matches the drawing function's whole render."""
+    from quatedu.course.demo import new_figure
 
-    live, whole = new_figure(), new_figure()
-    layers = Layers(live)
+    widget = demo.widget()
+    live, whole = widget.figure, new_figure()
     for values in demo.sample_calls() * 2:  # the still layer both kept and renewed
-        demo.draw(**values, figure=live)
-        layers.render()
+        widget.render(values)
         demo.draw(**values, figure=whole)
         whole.canvas.draw()
         shown = np.asarray(live.canvas.buffer_rgba()).astype(int)

@@ -55,14 +55,23 @@ PNG_COMPRESSION = 1
 
 @dataclass(frozen=True)
 class Demo:
-    """A drawing function and a factory for the ipywidgets controls that drive it."""
+    """A drawing function and a factory for the ipywidgets controls that drive it.
+
+    Where most of the picture stays while some controls move (the ``moving`` ones: a
+    parameter t, say), a demo may also give ``picture(**the other controls, figure=None)``,
+    which draws what stays and returns ``show(**the moving controls)``, which draws the
+    rest in place: while only moving controls change, the live demo calls only ``show``.
+    ``draw`` stays the one function a chapter calls; it is ``picture`` then ``show``.
+    """
 
     draw: Callable
     controls: Callable[[], dict]
+    picture: Callable | None = None
+    moving: tuple[str, ...] = ()
 
     def widget(self):
         """The live demo: controls above, the figure below, redrawn on every change."""
-        return LiveFigure(self.draw, self.controls())
+        return LiveFigure(self.draw, self.controls(), self.picture, self.moving)
 
     def sample_calls(self):
         """Keyword arguments for draw: all defaults, then each control at its extremes."""
@@ -461,9 +470,11 @@ def _chunk(kind, data):
 class LiveFigure(ipywidgets.VBox):
     """A live demo's widget: its controls, an image of its persistent figure, and a message line."""
 
-    def __init__(self, draw, controls):
+    def __init__(self, draw, controls, picture=None, moving=()):
         self.draw = draw
         self.controls = controls
+        self.picture, self.moving = picture, moving
+        self.shown = None  # (the picture's show, and the values it was drawn for)
         self.figure = new_figure()
         self.layers = Layers(self.figure)
         self.image = ipywidgets.Image(format="png")
@@ -485,10 +496,20 @@ class LiveFigure(ipywidgets.VBox):
             self.image.value = _fresh_figure_png(self.draw, values)
             self.message.value = ""
             return
-        self.draw(**values, figure=self.figure)
+        if self.picture is None:
+            self.draw(**values, figure=self.figure)
+        else:
+            self._show(values)
         self.layers.render()
         self.image.value = png_of_canvas(self.figure)
         self.message.value = ""
+
+    def _show(self, values):
+        """Draw the picture again only when a control other than the moving ones changed; then show."""
+        kept = {name: value for name, value in values.items() if name not in self.moving}
+        if self.shown is None or self.shown[1] != kept:
+            self.shown = (self.picture(**kept, figure=self.figure), kept)
+        self.shown[0](**{name: values[name] for name in self.moving})
 
     def _show_error(self, text):
         self.message.value = f"<pre style='color: #b00'>{html.escape(text)}</pre>"

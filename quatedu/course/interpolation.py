@@ -63,10 +63,17 @@ def draw_interpolation(pair, t, shortest=True, figure=None):
     nlerp and slerp (the same path, spaced differently), and the aircraft at t by slerp.
     Middle: the length |q(t)|. Right: the angular speed, with the mean dashed.
     """
+    return interpolation_picture(pair, shortest, figure)(t)
+
+
+def interpolation_picture(pair, shortest=True, figure=None):
+    """What ``draw_interpolation`` draws whatever t is; returns ``show(t)``, which adds the rest.
+
+    ``show(t)`` puts the aircraft at slerp's q(t) and the red lines at t, and returns the figure.
+    """
     q0, q1 = INTERPOLATION_PRESETS[pair]
     samples = np.linspace(0, 1, 201)
     paths = _interpolants(q0, q1, samples, shortest)
-    now = _interpolants(q0, q1, t, shortest)
     fig, (ax, lengths, speeds) = panels(figure, (12, 4.2), "3d", None, None)
     _sphere(ax)
     nose = np.array([1.0, 0, 0])
@@ -75,14 +82,13 @@ def draw_interpolation(pair, t, shortest=True, figure=None):
     for name in ("nlerp", "slerp"):
         dots = rotation.rotate(_interpolants(q0, q1, tenths, shortest)[name], nose)
         ax.plot(*dots.T, "o", color=INTERPOLANT_COLOURS[name], ms=5, label=f"{name}, every 0.1")
-    draw_body(ax, now["slerp"], axes_length=0.6)
-    bare_3d(ax, f"t = {t:.2f}")
+    bare_3d(ax, "")
     ax.legend(loc="upper left", fontsize=9)
 
     for name, path in paths.items():
         style = "--" if name == "slerp" else "-"  # dashed: nlerp's line at 1 shows through
         lengths.plot(samples, algebra.norm(path), style, color=INTERPOLANT_COLOURS[name], label=name)
-    lengths.axvline(t, color="tab:red", lw=1)
+    now_lines = [lengths.axvline(0, color="tab:red", lw=1)]
     lengths.set(xlabel="t", ylabel="|q(t)|", title="lerp leaves the sphere", ylim=(0, 1.1))
     lengths.set(xticks=[0, 0.5, 1], yticks=[0, 0.5, np.cos(np.pi / 4), 1], yticklabels=["0", "0.5", "0.707", "1"])
     lengths.legend(loc="lower left")
@@ -93,7 +99,7 @@ def draw_interpolation(pair, t, shortest=True, figure=None):
         speeds.plot(middle, np.degrees(speed), color=INTERPOLANT_COLOURS[name], label=name + (" (= lerp)" if name == "nlerp" else ""))
     if total is not None:
         speeds.axhline(np.degrees(total), color="0.6", ls="--", lw=1, label="mean")
-    speeds.axvline(t, color="tab:red", lw=1)
+    now_lines.append(speeds.axvline(0, color="tab:red", lw=1))
     speeds.set(xlabel="t", ylabel="angular speed (° per unit t)", title="slerp turns at constant speed")
     speeds.set_ylim(bottom=0)
     speeds.set_xticks([0, 0.5, 1])
@@ -101,7 +107,18 @@ def draw_interpolation(pair, t, shortest=True, figure=None):
     long_way = not shortest and algebra.dot(q0, q1) < 0  # nlerp's speed spikes where its chord passes near 0
     speeds.legend(loc="upper right" if long_way else "lower right", fontsize=9)  # (clear of the curves, at every t)
     fig.subplots_adjust(left=0.02, right=0.98, wspace=0.45, bottom=0.13)  # (the 3-D z label clear of |q(t)|)
-    return fig
+    aircraft = []
+
+    def show(t):
+        for artist in aircraft:
+            artist.remove()
+        aircraft[:] = draw_body(ax, _interpolants(q0, q1, t, shortest)["slerp"], axes_length=0.6)
+        ax.set_title(f"t = {t:.2f}")
+        for line in now_lines:
+            line.set_xdata([t, t])
+        return fig
+
+    return show
 
 
 def animate_interpolation(pair="half turn about z (180°)", frames=16):
@@ -237,7 +254,7 @@ def check_nlerp_midpoint_speed_ratio(answer):
         what="the ratio",
     )
 
-DEMOS = {"interpolation": Demo(draw_interpolation, _interpolation_controls)}
+DEMOS = {"interpolation": Demo(draw_interpolation, _interpolation_controls, interpolation_picture, moving=("t",))}
 
 
 def interpolation_demo():

@@ -60,7 +60,7 @@ def bare_3d(ax, title, limit=1.1):
 
 
 def draw_body(ax, q, alpha=1.0, axes_length=1.3, label=None):
-    """Draw the aircraft and its own axes turned by q into an existing 3-D axes.
+    """Draw the aircraft and its own axes turned by q into an existing 3-D axes; return what it drew.
 
     The axes reach past the aircraft and are drawn on top of it (the 3-D axes draws
     in the order of zorder, not by depth). With ``label``, the ghost (alpha < 1) is
@@ -73,11 +73,13 @@ def draw_body(ax, q, alpha=1.0, axes_length=1.3, label=None):
     if alpha != 1.0 and label:
         body.set_label(label)
     ax.add_collection3d(body)
+    drawn = [body]
     if alpha == 1.0:
         for axis, colour, name in zip(np.eye(3), AXIS_COLOURS, "xyz"):
             tip = rotation.rotate(q, axis * axes_length)
-            ax.plot(*np.transpose([[0, 0, 0], tip]), color=colour, lw=2, zorder=3,
-                    label=f"body {name}" if label else None)
+            drawn += ax.plot(*np.transpose([[0, 0, 0], tip]), color=colour, lw=2, zorder=3,
+                             label=f"body {name}" if label else None)
+    return drawn
 
 
 def body_legend(ax, legend_ax=None, **options):

@@ -242,6 +242,12 @@ def draw_three_sphere(axis_x=1.0, axis_y=1.0, axis_z=1.0, angle_degrees=150.0, f
     return fig
 
 
+def three_sphere_picture(axis_x=1.0, axis_y=1.0, axis_z=1.0, figure=None):
+    """``draw_three_sphere``'s picture for one axis; returns ``show(angle_degrees)`` (its live demo's)."""
+    _, (space, body) = panels(figure, (10, 4.8), "3d", "3d")
+    return _path_picture(space, body, _axis(axis_x, axis_y, axis_z))
+
+
 #: The animation's times: every 45° from 0 to 720°, so 0, 180, 360, 540 and 720 are frames.
 PATH_FRAMES_DEGREES = np.arange(0.0, 721.0, 45.0)
 
@@ -675,7 +681,7 @@ def check_rotation_vector_270_about_z(answer):
 
 DEMOS = {
     "shadows": Demo(draw_shadows, _shadow_controls),
-    "three_sphere": Demo(draw_three_sphere, _three_sphere_controls),
+    "three_sphere": Demo(draw_three_sphere, _three_sphere_controls, three_sphere_picture, moving=("angle_degrees",)),
     "left_multiplication": Demo(draw_left_multiplication, _left_multiplication_controls),
     "rotation_ball": Demo(draw_rotation_ball, _ball_controls),
     "belt": Demo(draw_belt, _belt_controls),

@@ -135,3 +135,14 @@ def test_the_lerp_panel_of_the_animation_gives_its_length_not_an_angle_it_is_not
     animation._draw_was_started = True  # so matplotlib does not warn that it was never rendered
     titles = [ax.get_title() for ax in animation._fig.axes]
     assert "|q| = 0.71" in titles[0] and "°" not in titles[0] and "90°" in titles[1]
+
+
+def test_the_red_lines_and_the_title_stand_at_t():
+    from matplotlib.colors import to_rgba
+
+    figure = chapter.draw_interpolation("half turn about z (180°)", 0.7)
+    ax, lengths, speeds = figure.axes
+    assert ax.get_title() == "t = 0.70"
+    for panel in (lengths, speeds):
+        (red,) = [line for line in panel.lines if to_rgba(line.get_color()) == to_rgba("tab:red")]
+        assert list(red.get_xdata()) == [0.7, 0.7]
