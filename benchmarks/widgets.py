@@ -26,7 +26,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from quatedu.course import CHAPTERS, mouse_trackball
-from quatedu.course.demo import Layers, new_figure, png_of_canvas
+from quatedu.course.demo import png_of_canvas
 
 TARGET_SECONDS = 0.100
 # the chapters' figure style, as the notebooks load it
@@ -34,18 +34,20 @@ matplotlib.rc_file(Path(__file__).resolve().parent.parent / "notebooks" / "matpl
 
 
 def time_demo(demo, repeats):
-    """Seconds per redraw: (draw into the figure and render it), and (that and the PNG)."""
-    figure = new_figure()
-    layers = Layers(figure)  # the live demo's render: still parts kept, what moved drawn again
-    demo.draw(**demo.sample_calls()[0], figure=figure)  # the live demo draws its first image at once
+    """Seconds per redraw: (draw into the figure and render it), and (that and the PNG).
+
+    As the live demo's render thread does it: into its widget's figure (through the demo's
+    picture, when it has one), rendered in layers (still parts kept, what moved drawn again).
+    """
+    widget = demo.widget()  # (which draws its first image at once)
     drawn, encoded = [], []
     for _ in range(repeats):
         for values in demo.sample_calls():
             start = time.perf_counter()
-            demo.draw(**values, figure=figure)
-            layers.render()
+            widget.draw_into_figure(values)
+            widget.layers.render()
             drawn.append(time.perf_counter() - start)
-            png_of_canvas(figure)
+            png_of_canvas(widget.figure)
             encoded.append(time.perf_counter() - start)
     return drawn, encoded
 
@@ -66,7 +68,7 @@ def main(repeats):
 
 
 def time_trackball_drag(moves=20):
-    """Chapter 12's mouse demo: seconds per drag step (the trackball, then the redraw)."""
+    """Chapter 12's mouse demo: seconds per drag step (the trackball, then the redraw, without the PNG ipympl makes)."""
     from matplotlib.backend_bases import MouseButton, MouseEvent
 
     demo = mouse_trackball.TrackballDemo()
@@ -77,7 +79,7 @@ def time_trackball_drag(moves=20):
     for step in range(1, moves + 1):
         start = time.perf_counter()
         MouseEvent("motion_notify_event", canvas, x + 5 * step, y + 2 * step, button=MouseButton.LEFT)._process()
-        canvas.draw()  # ipympl renders on draw_idle; Agg renders here
+        demo.renderer.wait(10)  # drawn in layers on the demo's own thread, as each drag step is
         times.append(time.perf_counter() - start)
     plt.close(demo.figure)
     return times

@@ -496,16 +496,17 @@ class LiveFigure(ipywidgets.VBox):
             self.image.value = _fresh_figure_png(self.draw, values)
             self.message.value = ""
             return
-        if self.picture is None:
-            self.draw(**values, figure=self.figure)
-        else:
-            self._show(values)
+        self.draw_into_figure(values)
         self.layers.render()
         self.image.value = png_of_canvas(self.figure)
         self.message.value = ""
 
-    def _show(self, values):
-        """Draw the picture again only when a control other than the moving ones changed; then show."""
+    def draw_into_figure(self, values):
+        """Draw ``values`` into the figure: with a picture, drawn again only when a control other
+        than the moving ones changed, then shown."""
+        if self.picture is None:
+            self.draw(**values, figure=self.figure)
+            return
         kept = {name: value for name, value in values.items() if name not in self.moving}
         if self.shown is None or self.shown[1] != kept:
             self.shown = (self.picture(**kept, figure=self.figure), kept)
