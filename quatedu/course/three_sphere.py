@@ -193,8 +193,8 @@ def _place(marker, point):
 def _path_picture(space, body, axis):
     """The projected 3-sphere and the aircraft, drawn once; returns ``show(angle_degrees)``.
 
-    The animation calls ``show`` for each frame and only the point of q, the point of −q,
-    the aircraft and the titles change.
+    The animation (and the live demo) calls ``show`` for each frame and only the point of q,
+    the point of −q, the aircraft and the titles change; ``show`` returns the figure.
     """
     direction = axis / np.linalg.norm(axis)
     _draw_skeleton(space)
@@ -226,6 +226,7 @@ def _path_picture(space, body, axis):
             line.set_data_3d([0, tip[0]], [0, tip[1]], [0, tip[2]])
         written = ", ".join(f"{c:+.2f}" for c in np.round(q, 2) + 0.0)
         body.set_title(f"aircraft turned by q = ({written})\n(−q turns it the same)", fontsize=10)
+        return space.get_figure()
 
     return show
 
@@ -237,13 +238,11 @@ def draw_three_sphere(axis_x=1.0, axis_y=1.0, axis_z=1.0, angle_degrees=150.0, f
     purple circles are the great circles of the half turns (w = 0), which lie on the unit
     sphere. q(t) = cos(t/2) + sin(t/2) n̂ lands at tan(t/4) n̂ on the dashed line.
     """
-    fig, (space, body) = panels(figure, (10, 4.8), "3d", "3d")
-    _path_picture(space, body, _axis(axis_x, axis_y, axis_z))(angle_degrees)
-    return fig
+    return three_sphere_picture(axis_x, axis_y, axis_z, figure)(angle_degrees)
 
 
 def three_sphere_picture(axis_x=1.0, axis_y=1.0, axis_z=1.0, figure=None):
-    """``draw_three_sphere``'s picture for one axis; returns ``show(angle_degrees)`` (its live demo's)."""
+    """``draw_three_sphere``'s picture for one axis; returns ``show(angle_degrees)``, which returns the figure."""
     _, (space, body) = panels(figure, (10, 4.8), "3d", "3d")
     return _path_picture(space, body, _axis(axis_x, axis_y, axis_z))
 
