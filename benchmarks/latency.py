@@ -65,14 +65,20 @@ _BURST = """async ([demo, presses, quietMs]) => {
 }"""
 
 
-# Installed once per page: when each visible ipympl canvas last had a new picture drawn on it
+# Installed once per page: when each visible ipympl canvas last had a new picture drawn on it,
+# and the drag steps waiting for one
 _WATCH_CANVASES = """() => {
   if (window.__canvasDrawn) return;
   window.__canvasDrawn = new Map();
+  window.__canvasWaiters = [];
   const drawImage = CanvasRenderingContext2D.prototype.drawImage;
   CanvasRenderingContext2D.prototype.drawImage = function (...args) {
     const result = drawImage.apply(this, args);
-    if (this.canvas.isConnected) window.__canvasDrawn.set(this.canvas, performance.now());
+    if (this.canvas.isConnected) {
+      const now = performance.now();
+      window.__canvasDrawn.set(this.canvas, now);
+      window.__canvasWaiters = window.__canvasWaiters.filter(waiter => !waiter(this.canvas, now));
+    }
     return result;
   };
 }"""
@@ -82,17 +88,14 @@ _WATCH_CANVASES = """() => {
 _ARM_DRAG = """canvas => {
   window.__dragDone = new Promise(resolve => {
     let start = null;
-    const drawnBefore = window.__canvasDrawn.get(canvas);
     canvas.parentElement.addEventListener('mousemove', () => { if (start === null) start = performance.now(); },
                                           {capture: true, once: true});
-    const poll = () => {
-      const drawn = window.__canvasDrawn.get(canvas);
-      if (start !== null && drawn !== drawnBefore && drawn > start) {
-        requestAnimationFrame(() => resolve(performance.now() - start));
-      } else if (start !== null && performance.now() - start > 30000) { resolve(null); }
-      else { setTimeout(poll, 2); }
-    };
-    poll();
+    window.__canvasWaiters.push((drawnOn, when) => {
+      if (drawnOn !== canvas || start === null || when < start) return false;
+      requestAnimationFrame(() => resolve(performance.now() - start));
+      return true;
+    });
+    setTimeout(() => resolve(null), 30000);
   });
 }"""
 
