@@ -265,11 +265,12 @@ def _titles(axes):
 
 
 def _title_extents(axes, renderer):
-    """Where an axes' titles reach when they start from the top of the axes, as a draw starts them.
+    """How low an axes' titles reach when they start from the top of the axes, as a draw starts them.
 
-    A draw then lifts them clear of what is above the axes (the still layer's business), so
-    titles of the same extents end where they ended before, whatever they say. (With an
-    offset text above the y axis, what they say decides whether they touch it: no key.)
+    A draw then lifts each title until its bottom clears what is above the axes (the still
+    layer's business) and lines them up, so titles whose bottoms start where they started
+    before end where they ended, whatever they say and however wide. (With an offset text
+    above the y axis, what a title says decides whether it touches it: no key.)
     """
     if any(ax.yaxis.offsetText.get_visible() and ax.yaxis.offsetText.get_text() for ax in axes.figure.axes):
         return None
@@ -277,7 +278,7 @@ def _title_extents(axes, renderer):
     for title in _titles(axes):
         title.set_position((title.get_position()[0], 1.0))
         box = title.get_window_extent(renderer) if title.get_text() else None
-        extents.append(None if box is None else (title.get_position()[0], *_rounded(box.extents)))
+        extents.append(None if box is None else (title.get_position()[0], *_rounded((box.y0,))))
     return tuple(extents)
 
 

@@ -128,3 +128,24 @@ def test_a_legend_that_would_say_or_look_different_is_made_anew():
         draw(0.5, figure=used)
         assert used.axes[0].get_legend() is not before, changed
         assert np.array_equal(_pixels(used), _pixels(draw(0.5, figure=new_figure()))), changed
+
+
+def test_a_title_that_changes_keeps_the_place_a_whole_draw_gives_it():
+    """Titles are placed again only when how low they reach changes, not when they widen."""
+    import numpy as np
+
+    from quatedu.course.demo import Layers, new_figure, panels
+
+    def draw(title, figure=None):
+        figure, axes = panels(figure, (4, 3), None)
+        axes.plot([0, 1], [0, 1])
+        axes.xaxis.tick_top()  # tick labels above the axes: the title is lifted clear of them
+        axes.set_title(title)
+        return figure
+
+    live = new_figure()
+    layers = Layers(live)
+    for title in ["a", "a much wider title, (with) brackets: 1.234", "two\nlines", r"$\sum_{i=0}^{n} x_i$ reaches lower", "q"]:
+        draw(title, figure=live)
+        layers.render()
+        assert np.array_equal(np.asarray(live.canvas.buffer_rgba()), _pixels(draw(title, figure=new_figure()))), title
