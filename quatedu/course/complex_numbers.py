@@ -30,7 +30,8 @@ def draw_complex_rotation(angle, figure=None):
     ax.plot([0, turn.real], [0, turn.imag], color="tab:red", lw=1.5, label=r"$e^{i\theta}$ on the unit circle")
     ax.set(
         xlim=(-1.3, 1.3), ylim=(-1.3, 1.3), aspect="equal", xlabel="real", ylabel="imaginary",
-        title=rf"$\theta$ = {np.rad2deg(angle):.0f}°,  $e^{{i\theta}}$ = {round(turn.real, 3) + 0.0:.3f} {'−' if turn.imag < -0.0005 else '+'} {abs(turn.imag):.3f}i".replace("-", "−"),
+        # (plain text, superscripts and all: mathtext would be parsed anew for every new angle)
+        title=f"θ = {np.rad2deg(angle):.0f}°,  eⁱᶿ = {round(turn.real, 3) + 0.0:.3f} {'−' if turn.imag < -0.0005 else '+'} {abs(turn.imag):.3f}i".replace("-", "−"),
     )
     ax.axhline(0, color="0.6", lw=0.5)
     ax.axvline(0, color="0.6", lw=0.5)

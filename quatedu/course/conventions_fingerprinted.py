@@ -393,7 +393,7 @@ def _draw_turned(ax, turn, title):
         ax.plot(*np.transpose([[0, 0, 0], 1.05 * axis]), color="0.6", lw=1, ls=":")
         ax.text(*(1.12 * axis), name, color="0.4")
     shown = [round(float(c), 2) + 0.0 for c in e_x]  # + 0.0: no "-0.00"
-    bare_3d(ax, f"{title}\n$e_x$ → ({', '.join(f'{c:+.2f}' for c in shown)})")
+    bare_3d(ax, f"{title}\neₓ → ({', '.join(f'{c:+.2f}' for c in shown)})")  # (plain text: no mathtext to parse anew)
     return e_x
 
 
