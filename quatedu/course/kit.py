@@ -5,13 +5,14 @@ from ``notebooks/matplotlibrc``.
 """
 
 import numpy as np
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
 from .. import rotation
 from ..rotation import IDENTITY
 from .demo import Demo, panels, slider
 
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z, as in most 3-D software
+BODY_AXES = "body x, y, z"  # the legend entry of the body's own axes
 
 
 # A letter F: it has no symmetry, so every rotation or reflection of it shows.
@@ -64,7 +65,7 @@ def draw_body(ax, q, alpha=1.0, axes_length=1.3, label=None):
 
     The axes reach past the aircraft and are drawn on top of it (the 3-D axes draws
     in the order of zorder, not by depth). With ``label``, the ghost (alpha < 1) is
-    labelled ``label`` and the axes "body x/y/z" for a legend.
+    labelled ``label`` and the axes "body x, y, z" for a legend (see ``body_legend``).
     """
     ax.computed_zorder = False
     triangles = rotation.rotate(q, aircraft_triangles())
@@ -75,24 +76,29 @@ def draw_body(ax, q, alpha=1.0, axes_length=1.3, label=None):
     ax.add_collection3d(body)
     drawn = [body]
     if alpha == 1.0:
-        for axis, colour, name in zip(np.eye(3), AXIS_COLOURS, "xyz"):
-            tip = rotation.rotate(q, axis * axes_length)
-            drawn += ax.plot(*np.transpose([[0, 0, 0], tip]), color=colour, lw=2, zorder=3,
-                             label=f"body {name}" if label else None)
+        tips = rotation.rotate(q, np.eye(3) * axes_length)  # where the body's x, y and z axes point
+        # (the three axes as one artist, x then y then z: a third of the time of three lines)
+        body_axes = Line3DCollection([[np.zeros(3), tip] for tip in tips], colors=AXIS_COLOURS, linewidths=2,
+                                     capstyle="projecting", zorder=3, label=BODY_AXES if label else None)
+        ax.add_collection3d(body_axes)
+        drawn.append(body_axes)
     return drawn
 
 
 def body_legend(ax, legend_ax=None, **options):
     """A legend of ax's labelled artists, the body's three axes in one entry "body x, y, z".
 
-    One entry, not three: a short legend is quicker to make, to draw and to read.
+    One entry, not three: a short legend is quicker to make, to draw and to read. Its sample
+    is three short lines in the axes' colours.
     """
     from matplotlib.legend_handler import HandlerTuple
+    from matplotlib.lines import Line2D
 
     handles, labels = ax.get_legend_handles_labels()
-    axes = tuple(h for h, label in zip(handles, labels) if label.startswith("body "))
-    others = [(h, label) for h, label in zip(handles, labels) if not label.startswith("body ")]
-    entries = others[:1] + ([(axes, "body x, y, z")] if axes else []) + others[1:]
+    sample = tuple(Line2D([], [], color=colour, lw=2) for colour in AXIS_COLOURS)
+    axes = [(sample, label) for label in labels if label == BODY_AXES][:1]
+    others = [(h, label) for h, label in zip(handles, labels) if label != BODY_AXES]
+    entries = others[:1] + axes + others[1:]
     return (legend_ax or ax).legend(*zip(*entries), handler_map={tuple: HandlerTuple(ndivide=None, pad=0)}, **options)
 
 
