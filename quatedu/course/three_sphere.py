@@ -348,35 +348,56 @@ def draw_rotation_ball(angle_degrees=240.0, tilt_degrees=30.0, figure=None):
     180° the ball's point leaves through the boundary and comes back at the opposite
     point (the same rotation); the quaternion's components move on without a jump.
     """
+    return rotation_ball_picture(tilt_degrees, figure)(angle_degrees)
+
+
+def rotation_ball_picture(tilt_degrees=30.0, figure=None):
+    """``draw_rotation_ball``'s ball and whole path for one tilt; returns ``show(angle_degrees)``,
+    which draws the path as far as ``angle_degrees`` and returns the figure."""
     tilt = np.deg2rad(tilt_degrees)
-    times = BALL_TIMES[BALL_TIMES <= np.deg2rad(angle_degrees) + 1e-12]
-    q = ball_path(times, tilt)
-    points = ball_points(q)
     fig, (ball, curves) = panels(figure, (10, 4.6), "3d", None)
     u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 17), np.linspace(0, np.pi, 9))
     ball.plot_wireframe(BALL_RADIUS * np.sin(v) * np.cos(u), BALL_RADIUS * np.sin(v) * np.sin(u), BALL_RADIUS * np.cos(v), color="0.85", lw=0.5)
     ball.plot([], [], color="0.6", lw=1.2, label="boundary |θ| = π")  # the wireframe's own lines are too faint for a legend
-    ball.plot(*_with_gaps(points).T, color="tab:orange", lw=2, label="rotation vector θ n̂")
-    ball.plot(*points[-1:].T, "o", color="tab:orange", mec="k", ms=9, label="now")
-    jumps = np.flatnonzero(np.linalg.norm(np.diff(points, axis=0), axis=-1) > BALL_RADIUS)
-    for n, index in enumerate(jumps):
-        pair = points[[index, index + 1]]
-        ball.plot(*pair.T, "D", color="tab:purple", ms=7, label="leaves / re-enters (one rotation)" if n == 0 else None)
+    (path,) = ball.plot([], [], [], color="tab:orange", lw=2, label="rotation vector θ n̂")
+    (now,) = ball.plot([], [], [], "o", color="tab:orange", mec="k", ms=9, label="now")
     bare_3d(ball, "", limit=BALL_RADIUS)
-    ball.set_title(f"the rotation ball: {len(jumps)} jump(s) through the boundary", fontsize=11)
-    ball.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.1, 1.0))
     ball.view_init(elev=20, azim=-55)
-
     ball.set_zlabel("")  # it would sit on the curves' axis label
+
     all_q = ball_path(BALL_TIMES, tilt)
+    components = []
     for component, name, colour in zip(range(4), "wxyz", QUATERNION_COLOURS):
         curves.plot(np.degrees(BALL_TIMES), all_q[:, component], color=colour, alpha=0.25)
-        curves.plot(np.degrees(times), q[:, component], color=colour, lw=2, label=name)
-    curves.axvline(angle_degrees, color="0.5", lw=1)
+        components += curves.plot([], [], color=colour, lw=2, label=name)
+    at = curves.axvline(0.0, color="0.5", lw=1)
     curves.set(xlabel="t (°)", ylabel="component of q(t)", xlim=(0, 720), ylim=(-1.1, 1.1), xticks=np.arange(0, 721, 180))
     curves.set_title("the quaternion path: no jump", fontsize=11)
     curves.legend(loc="lower left", fontsize=9, ncol=4)
-    return fig
+    jump_markers = []
+
+    def show(angle_degrees):
+        times = BALL_TIMES[BALL_TIMES <= np.deg2rad(angle_degrees) + 1e-12]
+        q = all_q[: len(times)]
+        points = ball_points(q)
+        path.set_data_3d(*_with_gaps(points).T)
+        now.set_data_3d(*points[-1:].T)
+        for marker in jump_markers:
+            marker.remove()
+        jump_markers.clear()
+        jumps = np.flatnonzero(np.linalg.norm(np.diff(points, axis=0), axis=-1) > BALL_RADIUS)
+        for n, index in enumerate(jumps):
+            pair = points[[index, index + 1]]
+            jump_markers.extend(ball.plot(*pair.T, "D", color="tab:purple", ms=7,
+                                          label="leaves / re-enters (one rotation)" if n == 0 else None))
+        ball.set_title(f"the rotation ball: {len(jumps)} jump(s) through the boundary", fontsize=11)
+        ball.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.1, 1.0))
+        for line, component in zip(components, range(4)):
+            line.set_data(np.degrees(times), q[:, component])
+        at.set_xdata([angle_degrees, angle_degrees])
+        return fig
+
+    return show
 
 
 def _ball_controls():
@@ -480,13 +501,24 @@ def draw_belt(turn_degrees=360.0, untwist=0.0, figure=None):
     ``untwist`` is used only at 0° and 720°, where both ends can stay put while the ribbon
     untwists; at other turns the title says so and the twisted ribbon is drawn.
     """
-    turns = turn_degrees / 720.0
-    can_untwist = abs(turns - round(turns)) < 1e-9
+    return belt_picture(figure)(turn_degrees, untwist)
+
+
+def belt_picture(figure=None):
+    """``draw_belt``'s wall, ribbon and aircraft, drawn once; returns ``show(turn_degrees, untwist)``,
+    which moves them and returns the figure."""
     fig, (space, sphere) = panels(figure, (10, 4.6), "3d", "3d")
-    _belt_picture(space, sphere)(turn_degrees, untwist if can_untwist else 0.0)
-    if untwist and not can_untwist:
-        space.set_title(f"aircraft turned by {turn_degrees:g}°: no untwisting with\nboth ends held exists (it needs 720°)", fontsize=11)
-    return fig
+    show_frames = _belt_picture(space, sphere)
+
+    def show(turn_degrees, untwist):
+        turns = turn_degrees / 720.0
+        can_untwist = abs(turns - round(turns)) < 1e-9
+        show_frames(turn_degrees, untwist if can_untwist else 0.0)
+        if untwist and not can_untwist:
+            space.set_title(f"aircraft turned by {turn_degrees:g}°: no untwisting with\nboth ends held exists (it needs 720°)", fontsize=11)
+        return fig
+
+    return show
 
 
 def animate_belt(frames=20):
@@ -682,8 +714,8 @@ DEMOS = {
     "shadows": Demo(draw_shadows, _shadow_controls),
     "three_sphere": Demo(draw_three_sphere, _three_sphere_controls, three_sphere_picture, moving=("angle_degrees",)),
     "left_multiplication": Demo(draw_left_multiplication, _left_multiplication_controls),
-    "rotation_ball": Demo(draw_rotation_ball, _ball_controls),
-    "belt": Demo(draw_belt, _belt_controls),
+    "rotation_ball": Demo(draw_rotation_ball, _ball_controls, rotation_ball_picture, moving=("angle_degrees",)),
+    "belt": Demo(draw_belt, _belt_controls, belt_picture, moving=("turn_degrees", "untwist")),
 }
 
 
