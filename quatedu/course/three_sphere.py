@@ -82,26 +82,20 @@ def draw_shadows(angle_degrees=120.0, azimuth_degrees=30.0, figure=None):
     w drawn upward, its point at ``angle_degrees`` from 1 toward the azimuth, and its
     shadow on the plane w = 0.
     """
-    angle, azimuth = np.deg2rad([angle_degrees, azimuth_degrees])
+    return shadows_picture(figure)(angle_degrees, azimuth_degrees)
+
+
+def shadows_picture(figure=None):
+    """``draw_shadows``'s circle, sphere, line, plane and light, drawn once; returns
+    ``show(angle_degrees, azimuth_degrees)``, which draws the point, its ray and its shadow."""
     fig, (flat, space) = panels(figure, (10, 4.6), None, "3d")
 
     around = np.linspace(0, 2 * np.pi, CURVE_SAMPLES)
     flat.plot(np.sin(around), np.cos(around), color="0.5", label="unit circle (w, x)")
     flat.axhline(0, color="tab:blue", lw=1.5, label="the line w = 0")
-    on_circle = np.array([np.cos(angle), np.sin(angle)])
-    shadow = stereographic.project(on_circle)[0]
     flat.plot([0], [-1], "*", color="gold", ms=16, mec="k", label="light at −1")
-    if abs(shadow) < 1 / FAR_TOLERANCE:  # no ray from the light to itself
-        far = np.clip(shadow, -LIMIT, LIMIT)
-        fraction = (far - 0) / shadow if shadow else 1.0  # how far along the ray to draw
-        flat.plot([0, far], [-1, -1 + fraction], color="gold", lw=1.5, label="ray from −1")
-        if abs(shadow) <= LIMIT:
-            flat.plot([shadow], [0], "o", color="tab:blue", ms=9, label="shadow on w = 0")  # (its value is in the title)
-    flat.plot([on_circle[1]], [on_circle[0]], "o", color="tab:red", ms=9, label="the point")
     flat.text(0.05, 1.08, "1", fontsize=12)
     flat.set(xlim=(-LIMIT, LIMIT), ylim=(-1.4, 1.4), aspect="equal", xlabel="x", ylabel="w")
-    flat.set_title(f"circle → line: {angle_degrees:g}° lands {_where_it_lands([shadow])}", fontsize=11)
-    flat.legend(loc="lower left", fontsize=8)
 
     u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 17), np.linspace(0, np.pi, 9))
     space.plot_wireframe(np.sin(v) * np.cos(u), np.sin(v) * np.sin(u), np.cos(v), color="0.8", lw=0.5)
@@ -110,21 +104,42 @@ def draw_shadows(angle_degrees=120.0, azimuth_degrees=30.0, figure=None):
     gx, gy = np.meshgrid(grid, grid)
     space.plot_surface(gx, gy, 0 * gx, color="tab:blue", alpha=0.12)
     space.plot([], [], "s", color="tab:blue", alpha=0.25, ms=8, label="the plane w = 0")
-    point = sphere_point(angle, azimuth)
-    shadow = stereographic.project(point)
     space.plot([0], [0], [-1], "*", color="gold", ms=14, mec="k", label="light at −1")
-    space.plot([point[1]], [point[2]], [point[0]], "o", color="tab:red", ms=8, label="the point")
-    if np.all(np.isfinite(shadow)) and np.linalg.norm(shadow) <= LIMIT:
-        space.plot([0, shadow[0]], [0, shadow[1]], [-1, 0], color="gold", lw=1.5, label="ray from −1")
-        space.plot([shadow[0]], [shadow[1]], [0], "o", color="tab:blue", ms=8, label="shadow on w = 0")
     bare_3d(space, "", limit=LIMIT)
     space.set_zlim(-1.5, 1.5)
     space.set_box_aspect((1, 1, 0.6))
     space.set_zlabel("w")
-    space.set_title(f"sphere → plane: lands {_where_it_lands(shadow)}", fontsize=11)
-    space.legend(loc="upper left", fontsize=8)
     space.view_init(elev=18, azim=-60)
-    return fig
+    moved = []
+
+    def show(angle_degrees, azimuth_degrees):
+        for artist in moved:
+            artist.remove()
+        moved.clear()
+        angle, azimuth = np.deg2rad([angle_degrees, azimuth_degrees])
+        on_circle = np.array([np.cos(angle), np.sin(angle)])
+        shadow = stereographic.project(on_circle)[0]
+        if abs(shadow) < 1 / FAR_TOLERANCE:  # no ray from the light to itself
+            far = np.clip(shadow, -LIMIT, LIMIT)
+            fraction = (far - 0) / shadow if shadow else 1.0  # how far along the ray to draw
+            moved.extend(flat.plot([0, far], [-1, -1 + fraction], color="gold", lw=1.5, label="ray from −1"))
+            if abs(shadow) <= LIMIT:
+                moved.extend(flat.plot([shadow], [0], "o", color="tab:blue", ms=9, label="shadow on w = 0"))  # (its value is in the title)
+        moved.extend(flat.plot([on_circle[1]], [on_circle[0]], "o", color="tab:red", ms=9, label="the point"))
+        flat.set_title(f"circle → line: {angle_degrees:g}° lands {_where_it_lands([shadow])}", fontsize=11)
+        flat.legend(loc="lower left", fontsize=8)
+
+        point = sphere_point(angle, azimuth)
+        shadow = stereographic.project(point)
+        moved.extend(space.plot([point[1]], [point[2]], [point[0]], "o", color="tab:red", ms=8, label="the point"))
+        if np.all(np.isfinite(shadow)) and np.linalg.norm(shadow) <= LIMIT:
+            moved.extend(space.plot([0, shadow[0]], [0, shadow[1]], [-1, 0], color="gold", lw=1.5, label="ray from −1"))
+            moved.extend(space.plot([shadow[0]], [shadow[1]], [0], "o", color="tab:blue", ms=8, label="shadow on w = 0"))
+        space.set_title(f"sphere → plane: lands {_where_it_lands(shadow)}", fontsize=11)
+        space.legend(loc="upper left", fontsize=8)
+        return fig
+
+    return show
 
 
 def _shadow_controls():
@@ -711,7 +726,7 @@ def check_rotation_vector_270_about_z(answer):
 
 
 DEMOS = {
-    "shadows": Demo(draw_shadows, _shadow_controls),
+    "shadows": Demo(draw_shadows, _shadow_controls, shadows_picture, moving=("angle_degrees", "azimuth_degrees")),
     "three_sphere": Demo(draw_three_sphere, _three_sphere_controls, three_sphere_picture, moving=("angle_degrees",)),
     "left_multiplication": Demo(draw_left_multiplication, _left_multiplication_controls),
     "rotation_ball": Demo(draw_rotation_ball, _ball_controls, rotation_ball_picture, moving=("angle_degrees",)),
