@@ -108,33 +108,47 @@ def draw_twist_limit(yaw, pitch, roll, limit, figure=None):
     arm's axis, points the same way. Right: the twist about the nose on a dial, with
     the allowed range shaded.
     """
+    return twist_limit_picture(limit, figure)(yaw, pitch, roll)
+
+
+def twist_limit_picture(limit, figure=None):
+    """``draw_twist_limit``'s dial and its allowed range for one limit, drawn once; returns
+    ``show(yaw, pitch, roll)``, which draws the attitudes and the twists and returns the figure."""
     fig, (ax, dial) = panels(figure, (10.5, 4.6), "3d", "polar")
-    q = from_euler([yaw, pitch, roll], "ZYX", degrees=True)
-    limited, swing, angle = limit_twist(q, np.radians(limit))
-    clamped = float(np.clip(angle, -np.radians(limit), np.radians(limit)))
     fig.subplots_adjust(wspace=0.3)
-    draw_body(ax, q, alpha=0.25)
-    draw_body(ax, limited)
-    nose = rotation.rotate(swing, ARM_AXIS)
-    ax.plot(*np.transpose([[0, 0, 0], 1.1 * nose]), color="k", ls="--", lw=1)
-    bare_3d(ax, f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}° requested")
-    ax.legend(handles=[Patch(color="0.8"), (Patch(color="tab:orange"), Patch(color="tab:cyan")),
-                       plt.Line2D([], [], color="k", ls="--")],
-              labels=["requested", "twist limited", "the arm's axis (nose)"],
-              handler_map={tuple: HandlerTuple(ndivide=None)}, loc="upper left", fontsize="small")
     allowed = np.linspace(-np.radians(limit), np.radians(limit), 60)
     dial.fill_between(allowed, 0, 1, color="tab:green", alpha=0.2, label="allowed range")
-    dial.plot([angle, angle], [0, 1], color="0.5", ls="--", lw=2, label="twist requested")
-    dial.plot([clamped, clamped], [0, 0.9], color="tab:red", lw=3, label="twist allowed")
     dial.set_rticks([])
     ticks = np.arange(0, 360, 45)
     dial.set_xticks(np.radians(ticks), [f"{t if t <= 180 else t - 360}°" for t in ticks])  # signed twist angles
     dial.set_xlim(0, 2 * np.pi)  # the whole dial, as a new polar axes has it (a redraw's are autoscaled)
     dial.set_ylim(0, 1)
-    dial.set_title(f"twist about the nose: requested {_signed_degrees(angle)},\n"
-                   f"allowed {_signed_degrees(clamped)} (limit ±{limit:.0f}°)")  # (the legend names, the title counts)
-    dial.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=2, fontsize="small")
-    return fig
+    moved = []
+
+    def show(yaw, pitch, roll):
+        for artist in moved:
+            artist.remove()
+        moved.clear()
+        q = from_euler([yaw, pitch, roll], "ZYX", degrees=True)
+        limited, swing, angle = limit_twist(q, np.radians(limit))
+        clamped = float(np.clip(angle, -np.radians(limit), np.radians(limit)))
+        moved.extend(draw_body(ax, q, alpha=0.25))
+        moved.extend(draw_body(ax, limited))
+        nose = rotation.rotate(swing, ARM_AXIS)
+        moved.extend(ax.plot(*np.transpose([[0, 0, 0], 1.1 * nose]), color="k", ls="--", lw=1))
+        bare_3d(ax, f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}° requested")
+        ax.legend(handles=[Patch(color="0.8"), (Patch(color="tab:orange"), Patch(color="tab:cyan")),
+                           plt.Line2D([], [], color="k", ls="--")],
+                  labels=["requested", "twist limited", "the arm's axis (nose)"],
+                  handler_map={tuple: HandlerTuple(ndivide=None)}, loc="upper left", fontsize="small")
+        moved.extend(dial.plot([angle, angle], [0, 1], color="0.5", ls="--", lw=2, label="twist requested"))
+        moved.extend(dial.plot([clamped, clamped], [0, 0.9], color="tab:red", lw=3, label="twist allowed"))
+        dial.set_title(f"twist about the nose: requested {_signed_degrees(angle)},\n"
+                       f"allowed {_signed_degrees(clamped)} (limit ±{limit:.0f}°)")  # (the legend names, the title counts)
+        dial.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=2, fontsize="small")
+        return fig
+
+    return show
 
 
 def _signed_degrees(radians):
@@ -372,7 +386,7 @@ def check_shortest_arc_z_to_x(answer):
 
 
 DEMOS = {
-    "twist_limit": Demo(draw_twist_limit, _twist_limit_controls),
+    "twist_limit": Demo(draw_twist_limit, _twist_limit_controls, twist_limit_picture, moving=("yaw", "pitch", "roll")),
     "shortest_arc": Demo(draw_shortest_arc, _shortest_arc_controls),
 }
 
