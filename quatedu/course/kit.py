@@ -113,24 +113,40 @@ def draw_rotation(axis_x, axis_y, axis_z, angle_degrees, figure=None):
     The axis is (axis_x, axis_y, axis_z), the angle in degrees (the slider's unit);
     the grey ghost is the aircraft before the turn.
     """
-    axis = np.array([axis_x, axis_y, axis_z], float)
-    if not np.any(axis):
-        axis = np.array([0.0, 0.0, 1.0])  # a zero axis has no direction: show the z axis
-    q = rotation.from_axis_angle(axis, np.deg2rad(angle_degrees))
+    return rotation_picture(figure)(axis_x, axis_y, axis_z, angle_degrees)
+
+
+def rotation_picture(figure=None):
+    """``draw_rotation``'s two 3-D axes and ghosts, drawn once; returns
+    ``show(axis_x, axis_y, axis_z, angle_degrees)``, which turns the aircraft and returns the figure."""
     fig, axes = panels(figure, (10, 5), "3d", "3d")
-    direction = axis / np.linalg.norm(axis)
-    for ax, quaternion, name in zip(axes, (q, -q), ("q", "−q")):
+    for ax in axes:
         draw_body(ax, IDENTITY, alpha=0.25, label="before the turn")
-        draw_body(ax, quaternion, label=True)
-        ax.plot(*np.transpose([-1.1 * direction, 1.1 * direction]), color="k", ls="--", lw=1, label="rotation axis")
-        written = ", ".join(signed(c) for c in quaternion)
-        bare_3d(ax, f"{name} = ({written})")
-    body_legend(axes[1], loc="upper left", bbox_to_anchor=(0.95, 1.0), fontsize="small")
+        bare_3d(ax, "")
     fig.subplots_adjust(left=0.0, right=0.85, wspace=0.1)
-    fig.suptitle(
-        f"{angle_degrees:.0f}° about ({axis_x:g}, {axis_y:g}, {axis_z:g}): q and −q turn it alike".replace("-", "−")
-    )
-    return fig
+    moved = []
+
+    def show(axis_x, axis_y, axis_z, angle_degrees):
+        for artist in moved:
+            artist.remove()
+        moved.clear()
+        axis = np.array([axis_x, axis_y, axis_z], float)
+        if not np.any(axis):
+            axis = np.array([0.0, 0.0, 1.0])  # a zero axis has no direction: show the z axis
+        q = rotation.from_axis_angle(axis, np.deg2rad(angle_degrees))
+        direction = axis / np.linalg.norm(axis)
+        for ax, quaternion, name in zip(axes, (q, -q), ("q", "−q")):
+            moved.extend(draw_body(ax, quaternion, label=True))
+            moved.extend(ax.plot(*np.transpose([-1.1 * direction, 1.1 * direction]), color="k", ls="--", lw=1,
+                                 label="rotation axis"))
+            ax.set_title(f"{name} = ({', '.join(signed(c) for c in quaternion)})")
+        body_legend(axes[1], loc="upper left", bbox_to_anchor=(0.95, 1.0), fontsize="small")
+        fig.suptitle(
+            f"{angle_degrees:.0f}° about ({axis_x:g}, {axis_y:g}, {axis_z:g}): q and −q turn it alike".replace("-", "−")
+        )
+        return fig
+
+    return show
 
 
 def show_animation(animation):
@@ -174,4 +190,4 @@ def presenter_mode():
     return HTML(PRESENTER_CSS)
 
 #: The aircraft turned by q and by −q, about any axis (chapters 0 and 3).
-ROTATION_DEMO = Demo(draw_rotation, rotation_controls)
+ROTATION_DEMO = Demo(draw_rotation, rotation_controls, rotation_picture, moving=("axis_x", "axis_y", "axis_z", "angle_degrees"))
