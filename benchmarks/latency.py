@@ -43,6 +43,7 @@ from servers import CHROMIUM, CHROMIUM_ARGS, Server, free_port, jupyter_environm
 STEPS = 12
 BURST = 10
 TARGET_MEDIAN_MS, TARGET_WORST_MS = 100, 250
+QUIET = 0.10  # of both cores' time busy: what wait_until_quiet waits for
 
 # the times of the image's changes after a burst of keys, until it has been quiet for a while
 _BURST = """async ([demo, presses, quietMs]) => {
@@ -130,12 +131,40 @@ def measure_drags(page, where):
     return rows
 
 
+def _busy_fraction(seconds):
+    """The share of both cores' time spent busy (anything but idle and iowait) over ``seconds``."""
+
+    def sample():
+        fields = [int(n) for n in Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]]
+        return sum(fields), fields[3] + fields[4]
+
+    (total0, idle0) = sample()
+    time.sleep(seconds)
+    (total1, idle1) = sample()
+    return 1 - (idle1 - idle0) / max(total1 - total0, 1)
+
+
+def wait_until_quiet(page, timeout=20.0):
+    """Wait, after a scroll, until the machine is quiet: the page's late work done (typesetting what
+    came into view, the last notebook's kernel gone), as it is when a learner reaches for a slider.
+
+    Quiet: under QUIET of the machine's time busy over half a second. Returns the seconds waited.
+    """
+    page.wait_for_timeout(500)
+    started = time.monotonic()
+    while time.monotonic() - started < timeout and _busy_fraction(0.5) > QUIET:
+        pass
+    return time.monotonic() - started
+
+
 def measure(page, where):
     rows = []
     for number, demo in enumerate(demos(page), 1):
         kind = control_kind(demo)
         demo.scroll_into_view_if_needed()
-        page.wait_for_timeout(500)
+        waited = wait_until_quiet(page)
+        if waited > 0.6:
+            print(f"{where} #{number}: waited {waited:.1f} s for the machine to be quiet", flush=True)
         forward = direction_away_from_the_end(demo, kind)
         times = []
         for n in range(STEPS):
