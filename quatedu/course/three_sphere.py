@@ -348,12 +348,9 @@ def ball_points(q):
 
 def _with_gaps(points, jump=BALL_RADIUS):
     """A polyline with NaN rows inserted where consecutive points are farther apart than ``jump``."""
-    rows = [points[0]]
-    for before, after in zip(points[:-1], points[1:]):
-        if np.linalg.norm(after - before) > jump:
-            rows.append(np.full(3, np.nan))
-        rows.append(after)
-    return np.array(rows)
+    points = np.asarray(points, float)
+    gaps = np.flatnonzero(np.linalg.norm(np.diff(points, axis=0), axis=-1) > jump) + 1  # before these rows
+    return np.insert(points, gaps, np.nan, axis=0)
 
 
 def draw_rotation_ball(angle_degrees=240.0, tilt_degrees=30.0, figure=None):
