@@ -117,11 +117,18 @@ def panels(figure, figsize, *projections, width_ratios=None):
     return figure, figure.axes[0] if len(projections) == 1 else list(figure.axes)
 
 
+def remove_all(artists):
+    """Take a list of artists off their axes and empty the list: what a picture's ``show`` drew
+    the last time, before it draws again."""
+    for artist in artists:
+        artist.remove()
+    artists.clear()
+
+
 def empty(axes):
     """Remove what a drawing put on ``axes`` (lines, collections, patches, texts, images, tables,
     the legend), keeping its ticks, labels, view and frame: much quicker than ``axes.clear()``."""
-    for artist in [*axes.lines, *axes.collections, *axes.patches, *axes.texts, *axes.images, *axes.tables]:
-        artist.remove()
+    remove_all([*axes.lines, *axes.collections, *axes.patches, *axes.texts, *axes.images, *axes.tables])
     if axes.get_legend() is not None:
         axes.get_legend().remove()
     axes.set_prop_cycle(None)  # the next line takes the first colour again

@@ -9,7 +9,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from .. import algebra, interpolate, rotation
 from ..interpolate import angular_speed, slerp, squad
 from ..rotation import IDENTITY, to_matrix_assuming_unit
-from .demo import Demo, panels, slider
+from .demo import Demo, panels, remove_all, slider
 from .exercise import Z, check, check_choice, check_expression, check_function, close, say, turn
 from .kit import (  # noqa: F401  (re-exported for the chapter and its presenter page)
     AIRCRAFT_FACE_COLOURS,
@@ -110,9 +110,8 @@ def interpolation_picture(pair, shortest=True, figure=None):
     aircraft = []
 
     def show(t):
-        for artist in aircraft:
-            artist.remove()
-        aircraft[:] = draw_body(ax, _interpolants(q0, q1, t, shortest)["slerp"], axes_length=0.6)
+        remove_all(aircraft)
+        aircraft.extend(draw_body(ax, _interpolants(q0, q1, t, shortest)["slerp"], axes_length=0.6))
         ax.set_title(f"t = {t:.2f}")
         for line in now_lines:
             line.set_xdata([t, t])

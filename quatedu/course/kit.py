@@ -9,7 +9,7 @@ from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
 from .. import rotation
 from ..rotation import IDENTITY
-from .demo import Demo, panels, slider
+from .demo import Demo, panels, remove_all, slider
 
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z, as in most 3-D software
 BODY_AXES = "body x, y, z"  # the legend entry of the body's own axes
@@ -127,9 +127,7 @@ def rotation_picture(figure=None):
     moved = []
 
     def show(axis_x, axis_y, axis_z, angle_degrees):
-        for artist in moved:
-            artist.remove()
-        moved.clear()
+        remove_all(moved)
         axis = np.array([axis_x, axis_y, axis_z], float)
         if not np.any(axis):
             axis = np.array([0.0, 0.0, 1.0])  # a zero axis has no direction: show the z axis

@@ -15,7 +15,7 @@ from ..directions import shortest_arc, swing_twist, twist_angle
 from ..euler import from_euler
 from ..interpolate import slerp
 from ..statistics import matrix_distance, naive_mean, rotation_angle_density
-from .demo import Demo, panels, slider
+from .demo import Demo, panels, remove_all, slider
 from .exercise import X, Y, Z, check, check_choice, check_expression, check_function, turn
 from .kit import bare_3d, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
 
@@ -126,9 +126,7 @@ def twist_limit_picture(limit, figure=None):
     moved = []
 
     def show(yaw, pitch, roll):
-        for artist in moved:
-            artist.remove()
-        moved.clear()
+        remove_all(moved)
         q = from_euler([yaw, pitch, roll], "ZYX", degrees=True)
         limited, swing, angle = limit_twist(q, np.radians(limit))
         clamped = float(np.clip(angle, -np.radians(limit), np.radians(limit)))

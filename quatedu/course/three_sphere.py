@@ -13,7 +13,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from .. import algebra, belt, rotation, stereographic
 from ..kinematics import to_rotation_vector
-from .demo import Demo, panels, slider
+from .demo import Demo, panels, remove_all, slider
 from .exercise import check, check_choice, check_expression, check_function, say
 from .kit import (  # noqa: F401  (presenter_mode and show_animation are re-exported for the chapter and its presenter page)
     AIRCRAFT_FACE_COLOURS,
@@ -113,9 +113,7 @@ def shadows_picture(figure=None):
     moved = []
 
     def show(angle_degrees, azimuth_degrees):
-        for artist in moved:
-            artist.remove()
-        moved.clear()
+        remove_all(moved)
         angle, azimuth = np.deg2rad([angle_degrees, azimuth_degrees])
         on_circle = np.array([np.cos(angle), np.sin(angle)])
         shadow = stereographic.project(on_circle)[0]
@@ -394,9 +392,7 @@ def rotation_ball_picture(tilt_degrees=30.0, figure=None):
         points = ball_points(q)
         path.set_data_3d(*_with_gaps(points).T)
         now.set_data_3d(*points[-1:].T)
-        for marker in jump_markers:
-            marker.remove()
-        jump_markers.clear()
+        remove_all(jump_markers)
         jumps = np.flatnonzero(np.linalg.norm(np.diff(points, axis=0), axis=-1) > BALL_RADIUS)
         for n, index in enumerate(jumps):
             pair = points[[index, index + 1]]
