@@ -46,7 +46,7 @@ def draw_fly_through(yaw, pitch, roll, forward, figure=None):
     x, _, z = camera.position
     f = camera.forward
     above.plot([x], [z], "o", color="tab:red")
-    above.annotate("", xy=(x + 2 * f[0], z + 2 * f[2]), xytext=(x, z), arrowprops=dict(arrowstyle="->", color="tab:red", lw=2))
+    above.annotate("", xy=(x + 2 * f[0], z + 2 * f[2]), xytext=(x, z), arrowprops=dict(arrowstyle="->", color="tab:red", lw=2, shrinkA=0, shrinkB=0))
     # labelled where they are (two texts: less to redraw than a legend), the camera's behind it, the sight's past the tip
     along = np.array([f[0], f[2]]) / max(np.hypot(f[0], f[2]), 1e-9)
     behind, ahead = np.array([x, z]) - 0.8 * along, np.array([x, z]) + 2.4 * along
@@ -77,7 +77,7 @@ def draw_euler_versus_quaternion_camera(yaw_change, figure=None):
                 ax.text(0.12, 0.0, label + (",\ntoward you" if vector[1] > 0 else ",\naway"),
                         color=colour, ha="left", va="center", fontsize=9, clip_on=True)
                 continue
-            ax.annotate("", xy=(across, up_page), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color=colour, lw=2))
+            ax.annotate("", xy=(across, up_page), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color=colour, lw=2, shrinkA=0, shrinkB=0))
             ha = "left" if across > 0.1 else "right" if across < -0.1 else "center"
             va = "center" if ha != "center" else "bottom" if up_page > 0 else "top"
             ax.text(1.25 * across, 1.25 * up_page, label, color=colour, ha=ha, va=va, fontsize=9)

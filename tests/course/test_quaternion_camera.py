@@ -60,3 +60,31 @@ def test_point_in_camera_coordinates_accepts_the_homogeneous_point_and_a_column(
     assert "negative z" in capsys.readouterr().out
     assert chapter.check_point_in_camera_coordinates(...) is None
     assert chapter.check_point_in_camera_coordinates("a point") is False
+
+
+def test_camera_yaw_arrows_run_from_the_origin_to_each_vector_on_the_page():
+    """Each arrow of the yaw demo starts at the origin and ends at its vector's tip (x across, −z up
+    the page): not short of either end, so the three meet where they start."""
+    import numpy as np
+    from matplotlib.text import Annotation
+
+    yaw_change = 40.0
+    figure = chapter.draw_euler_versus_quaternion_camera(yaw_change)
+    quaternion_camera = qe.Camera().pitch(np.deg2rad(90)).yaw(np.deg2rad(yaw_change))
+    ax = figure.axes[1]
+    arrows = [child for child in ax.get_children() if isinstance(child, Annotation)]
+    tips = sorted(tuple(np.round(arrow.xy, 9)) for arrow in arrows)
+    expected = [(v[0], -v[2]) for v in (quaternion_camera.forward, quaternion_camera.up, quaternion_camera.right)]
+    expected = sorted(tuple(np.round(tip, 9)) for tip in expected if np.hypot(*tip) >= 0.05)
+    assert tips == expected and len(tips) == 3
+    figure.canvas.draw()
+    to_pixels = ax.transData.transform
+    for arrow in arrows:
+        assert arrow.xyann == (0, 0)
+        shaft = arrow.arrow_patch.get_path().vertices  # in pixels once drawn
+        start, tip = to_pixels([(0, 0), arrow.xy])
+        line_width = arrow.arrow_patch.get_linewidth() * figure.dpi / 72
+        assert np.min(np.linalg.norm(shaft - start, axis=1)) < 0.5
+        # the head's path stops where the miter of its stroke lands on the tip (matplotlib's own
+        # allowance for the line's width, about 1.4 widths here); a 2-point shrink would add 1 more
+        assert np.min(np.linalg.norm(shaft - tip, axis=1)) < 1.5 * line_width
