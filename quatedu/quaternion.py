@@ -7,6 +7,7 @@ of its own. Components may be numbers or sympy expressions.
 
 import numbers
 import re
+import sys
 
 import numpy as np
 
@@ -23,7 +24,9 @@ class Quaternion:
     """One quaternion :math:`w + x i + y j + z k`, scalar first.
 
     ``p * q`` is the Hamilton product (``q`` acts first when both are rotations),
-    ``p / q`` is :math:`p q^{-1}`, and a real number mixes in as a scalar quaternion.
+    ``p / q`` is :math:`p q^{-1}`, and a real number mixes in as a scalar quaternion. An
+    array does not mix in (numpy would take it elementwise): ``Quaternion.from_array``
+    reads its four components.
 
     >>> i, j = Quaternion(0, 1, 0, 0), Quaternion(0, 0, 1, 0)
     >>> i * j
@@ -116,14 +119,39 @@ class Quaternion:
 
     @staticmethod
     def _coerce(other):
+        """``other`` as a Quaternion (a real number as a scalar quaternion), or NotImplemented."""
         if isinstance(other, Quaternion):
             return other
-        if isinstance(other, numbers.Real) or _is_sympy_scalar(other):
+        if isinstance(other, numbers.Real):
+            return Quaternion(other)
+        if isinstance(other, np.ndarray) and other.shape == () and other.dtype.kind in "biuf":
+            return Quaternion(other.item())  # a 0-d array of a real number
+        if _is_sympy_scalar(other):
             return Quaternion(other)
         return NotImplemented
 
+    @classmethod
+    def _mixed(cls, other, symbol):
+        """``other`` as a Quaternion for the operator ``symbol``; an array, a list, a tuple or a
+        string is a TypeError that says what a Quaternion mixes with (numpy would take an array
+        elementwise); any other type gets NotImplemented, so that its own operator may answer."""
+        coerced = cls._coerce(other)
+        if coerced is NotImplemented and isinstance(other, (np.ndarray, list, tuple, str)):
+            if isinstance(other, np.ndarray):
+                what = f"an array of shape {other.shape}"
+            elif isinstance(other, (list, tuple)):
+                what = f"a {type(other).__name__} of {len(other)}"
+            else:
+                what = f"a {type(other).__name__}"
+            raise TypeError(
+                f"can't use {symbol} between a Quaternion and {what}: a Quaternion mixes with a Quaternion, "
+                "a real number or a sympy expression. For an array's four components (w, x, y, z), "
+                "use Quaternion.from_array(array)"
+            )
+        return coerced
+
     def __add__(self, other):
-        other = self._coerce(other)
+        other = self._mixed(other, "+")
         if other is NotImplemented:
             return other
         return Quaternion.from_array(self.components + other.components)
@@ -131,13 +159,13 @@ class Quaternion:
     __radd__ = __add__
 
     def __sub__(self, other):
-        other = self._coerce(other)
+        other = self._mixed(other, "-")
         if other is NotImplemented:
             return other
         return Quaternion.from_array(self.components - other.components)
 
     def __rsub__(self, other):
-        other = self._coerce(other)
+        other = self._mixed(other, "-")
         if other is NotImplemented:
             return other
         return other - self
@@ -146,25 +174,25 @@ class Quaternion:
         return Quaternion.from_array(-self.components)
 
     def __mul__(self, other):
-        other = self._coerce(other)
+        other = self._mixed(other, "*")
         if other is NotImplemented:
             return other
         return Quaternion.from_array(algebra.multiply(self.components, other.components))
 
     def __rmul__(self, other):
-        other = self._coerce(other)
+        other = self._mixed(other, "*")
         if other is NotImplemented:
             return other
         return other * self
 
     def __truediv__(self, other):
-        other = self._coerce(other)
+        other = self._mixed(other, "/")
         if other is NotImplemented:
             return other
         return self * other.inverse()
 
     def __rtruediv__(self, other):
-        other = self._coerce(other)
+        other = self._mixed(other, "/")
         if other is NotImplemented:
             return other
         return other * self.inverse()
@@ -247,9 +275,8 @@ class Quaternion:
 
 
 def _is_sympy_scalar(value):
-    import sympy
-
-    return isinstance(value, sympy.Basic)
+    sympy = sys.modules.get("sympy")  # a sympy value exists only once sympy is imported
+    return sympy is not None and isinstance(value, sympy.Basic)
 
 
 def _written(components, show):

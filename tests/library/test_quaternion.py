@@ -67,3 +67,31 @@ def test_bad_input():
         Quaternion(np.nan, 0, 0, 0)
     with pytest.raises(ValueError, match="shape"):
         Quaternion.from_array([1, 2, 3])
+
+
+@pytest.mark.parametrize("operation", ["q * other", "other * q", "q + other", "other + q", "q - other",
+                                       "other - q", "q / other", "other / q"])  # fmt: skip
+@pytest.mark.parametrize("other", [np.array([1.0, 2, 3, 4]), [1, 2, 3, 4], (1, 0, 0, 0), "i", np.eye(4)])
+def test_an_array_or_a_string_does_not_mix_in_and_the_error_says_what_does(operation, other):
+    """numpy would take q * array elementwise ([1, 4, 9, 16] for q = 1 + 2i + 3j + 4k): a silent
+    wrong answer, so every operator refuses it and names from_array."""
+    q = Quaternion(1, 2, 3, 4)
+    with pytest.raises(TypeError, match=r"a Quaternion mixes with a Quaternion, a real number .*from_array"):
+        eval(operation, {"q": q, "other": other})
+
+
+def test_a_numpy_real_of_any_kind_mixes_in_as_a_scalar_and_other_types_may_answer():
+    q = Quaternion(1, 2, 3, 4)
+    for two in (np.float64(2), np.int32(2), np.array(2.0), np.array(2)):
+        assert q * two == two * q == Quaternion(2, 4, 6, 8)
+        assert isinstance(q * two, Quaternion) and isinstance(two * q, Quaternion)
+    assert q + np.array(1.0) == Quaternion(2, 2, 3, 4)
+
+    class Answers:  # a type with its own operator, as the Eigen-style AngleAxis has
+        def __rmul__(self, other):
+            return "answered"
+
+    assert q * Answers() == "answered"
+    with pytest.raises(TypeError, match="unsupported operand"):
+        q * None
+    assert (q == "i") is False
