@@ -31,23 +31,26 @@ class Camera:
     @validated()
     def __init__(self, position=(0.0, 0.0, 0.0), orientation=(1.0, 0.0, 0.0, 0.0)):
         self.position = _one_vector(position, "position")
-        self.orientation = algebra.normalize(check_quaternion(orientation, "orientation", nonzero=True))
+        self.orientation = algebra.normalize(_one_quaternion(orientation, "orientation"))
 
     # --- turning ----------------------------------------------------------------------------
 
     def rotate(self, q):
         """Turn by the quaternion q about *world* axes: orientation ← q · orientation."""
-        q = check_quaternion(q, "q", nonzero=True)
+        q = _one_quaternion(q, "q")
         self.orientation = algebra.normalize(algebra.multiply(q, self.orientation))
         return self
 
     def _turn_locally(self, axis, angle):
+        if np.ndim(angle) != 0:  # a camera has one orientation: an array of angles would make many
+            raise ValueError(f"angle must be one angle (a number, radians); got shape {np.shape(angle)}")
         turn = rotation.from_axis_angle(axis, angle)
         self.orientation = algebra.normalize(algebra.multiply(self.orientation, turn))
         return self
 
-    # roll, yaw and pitch are not @validated: from_axis_angle checks their angle, by
-    # the same name, and they are the camera's hot path (a million calls in a drag test)
+    # roll, yaw and pitch are not @validated: _turn_locally checks that their angle is one
+    # number and from_axis_angle checks it, by the same name; they are the camera's hot path
+    # (a million calls in a drag test)
 
     def roll(self, angle):
         """Turn about the camera's own z axis (its line of sight), radians."""
@@ -155,6 +158,13 @@ class Camera:
 
     def __repr__(self):
         return f"Camera(position={self.position.tolist()}, orientation={self.orientation.tolist()})"
+
+
+def _one_quaternion(value, name):
+    q = check_quaternion(value, name, nonzero=True)
+    if q.shape != (4,):
+        raise ValueError(f"{name} must be one quaternion (w, x, y, z): a camera has one orientation; got shape {q.shape}")
+    return q
 
 
 def _one_vector(value, name):

@@ -95,3 +95,19 @@ def test_bad_input():
         Camera(orientation=(0, 0, 0, 0))
     with pytest.raises(ValueError, match="position"):
         Camera(position=(0, 0))
+
+
+def test_a_camera_has_one_orientation_and_turns_by_one_angle():
+    """An array where one value belongs would make a camera with many orientations, silently."""
+    two = [[1, 0, 0, 0], [0, 1, 0, 0]]
+    with pytest.raises(ValueError, match=r"orientation must be one quaternion .* shape \(2, 4\)"):
+        Camera(orientation=two)
+    with pytest.raises(ValueError, match=r"q must be one quaternion .* shape \(2, 4\)"):
+        Camera().rotate(two)
+    for turn in (Camera.yaw, Camera.pitch, Camera.roll):
+        with pytest.raises(ValueError, match=r"angle must be one angle .* shape \(2,\)"):
+            turn(Camera(), np.array([0.1, 0.2]))
+        with pytest.raises(ValueError, match="angle"):
+            turn(Camera(), "a")
+        one = turn(Camera(), np.array(0.3)).orientation  # a 0-d array is one angle
+        assert one.shape == (4,) and np.allclose(one, turn(Camera(), 0.3).orientation)
