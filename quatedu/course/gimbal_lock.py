@@ -2,10 +2,11 @@
 
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.lines import Line2D
 
 from .. import algebra, rotation
 from ..euler import euler_rate_jacobian, from_euler
-from .demo import Demo, panels, slider
+from .demo import Demo, panels, remove_all, slider
 from .exercise import Z, check, check_choice, check_expression, check_function, say, turn
 from .kit import bare_3d, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
 
@@ -39,12 +40,22 @@ def _ring_points(q, normal_axis, radius, count=80):
 
 
 def _draw_gimbal_into(ax, yaw, pitch, roll):
+    """The three rings, each with a mark so that its own turn shows, and the aircraft; returns what it drew."""
+    drawn = []
     orientations = gimbal_ring_orientations(yaw, pitch, roll)
-    for (name, normal, radius), q, colour in zip(GIMBAL_RINGS, orientations, GIMBAL_COLOURS):
+    for (_, normal, radius), q, colour in zip(GIMBAL_RINGS, orientations, GIMBAL_COLOURS):
         ring = _ring_points(q, normal, radius)
-        ax.plot(*ring.T, color=colour, lw=3, label=f"{name} ring")
-        ax.plot(*ring[0], "o", color=colour)  # a mark, so the ring's own turn shows
-    draw_body(ax, orientations[-1])
+        drawn.extend(ax.plot(*ring.T, color=colour, lw=3))
+        drawn.extend(ax.plot(*ring[0], "o", color=colour))
+    drawn.extend(draw_body(ax, orientations[-1]))
+    return drawn
+
+
+def det_euler_rate_jacobian(pitches):
+    """det J of the 'ZYX' Euler rates against pitch (degrees): −cos(pitch), whatever the yaw and roll."""
+    pitches = np.asarray(pitches, float)
+    angles = np.stack([np.zeros_like(pitches), pitches, np.zeros_like(pitches)], -1)
+    return np.linalg.det(euler_rate_jacobian(angles, "ZYX", degrees=True))
 
 
 def draw_gimbal(yaw, pitch, roll, figure=None):
@@ -53,23 +64,37 @@ def draw_gimbal(yaw, pitch, roll, figure=None):
     At pitch ±90° the roll ring lies in the plane of the yaw ring: their axes coincide,
     and yaw and roll make the same motion.
     """
+    return gimbal_picture(figure)(yaw, pitch, roll)
+
+
+def gimbal_picture(figure=None):
+    """``draw_gimbal``'s axes, ring legend and det J curve (which depends on the pitch alone),
+    drawn once; returns ``show(yaw, pitch, roll)``, which draws the rings, the aircraft and this
+    attitude's point, and returns the figure."""
     fig, (ax, curve) = panels(figure, (11, 4.8), "3d", None)
-    _draw_gimbal_into(ax, *np.deg2rad([yaw, pitch, roll]))
-    bare_3d(ax, f"yaw {yaw:g}°, pitch {pitch:g}°, roll {roll:g}°".replace("-", "−"), limit=1.6)
-    ax.legend(loc="upper left", fontsize=9)
+    bare_3d(ax, "", limit=1.6)
+    rings = [Line2D([], [], color=colour, lw=3, label=f"{name} ring") for (name, _, _), colour in zip(GIMBAL_RINGS, GIMBAL_COLOURS)]
+    ax.legend(handles=rings, loc="upper left", fontsize=9)
     pitches = np.linspace(-90, 90, 181)
-    dets = np.linalg.det(euler_rate_jacobian(np.stack([np.full(181, yaw), pitches, np.full(181, roll)], -1), "ZYX", degrees=True))
-    here = float(np.linalg.det(euler_rate_jacobian([yaw, pitch, roll], "ZYX", degrees=True)))
-    curve.plot(pitches, dets, color="0.4")
-    curve.plot([pitch], [here], "o", color="tab:red", ms=10)
-    side = 1 if pitch <= 0 else -1  # labelled beside the point, toward the middle (one text: cheaper than a legend)
-    curve.annotate("this attitude", (pitch, here), xytext=(10 * side, 0), textcoords="offset points",
-                   color="tab:red", ha="left" if side > 0 else "right", va="center")
+    curve.plot(pitches, det_euler_rate_jacobian(pitches), color="0.4")
     curve.axhline(0, color="0.8", lw=1)
-    title = f"det J = {round(here, 3) + 0.0:+.3f}  (0: gimbal lock)".replace("-", "−")
-    curve.set(xlabel="pitch (°)", ylabel="det J", title=title, xlim=(-95, 95))
+    curve.set(xlabel="pitch (°)", ylabel="det J", xlim=(-95, 95))
     fig.subplots_adjust(wspace=0.35)  # the 3-D panel's z label clear of "det J"
-    return fig
+    moved = []
+
+    def show(yaw, pitch, roll):
+        remove_all(moved)
+        moved.extend(_draw_gimbal_into(ax, *np.deg2rad([yaw, pitch, roll])))
+        ax.set_title(f"yaw {yaw:g}°, pitch {pitch:g}°, roll {roll:g}°".replace("-", "−"))
+        here = float(det_euler_rate_jacobian(pitch))
+        moved.extend(curve.plot([pitch], [here], "o", color="tab:red", ms=10))
+        side = 1 if pitch <= 0 else -1  # labelled beside the point, toward the middle (one text: cheaper than a legend)
+        moved.append(curve.annotate("this attitude", (pitch, here), xytext=(10 * side, 0), textcoords="offset points",
+                                    color="tab:red", ha="left" if side > 0 else "right", va="center"))
+        curve.set_title(f"det J = {round(here, 3) + 0.0:+.3f}  (0: gimbal lock)".replace("-", "−"))
+        return fig
+
+    return show
 
 
 def _nose_paths(pitch, turn, steps=30):
@@ -333,7 +358,7 @@ def check_yaw_left_repair(function):
 
 
 DEMOS = {
-    "gimbal": Demo(draw_gimbal, _gimbal_controls),
+    "gimbal": Demo(draw_gimbal, _gimbal_controls, gimbal_picture, moving=("yaw", "pitch", "roll")),
     "local_turns": Demo(draw_local_turns, _local_turn_controls),
 }
 

@@ -133,3 +133,15 @@ def test_the_animation_names_the_nose_path_and_the_body_axes():
     assert box.x0 <= extent.x0 and extent.x1 <= box.x1 and box.y0 <= extent.y0 and extent.y1 <= box.y1
     animation._draw_was_started = True  # it was drawn by hand: no "deleted without rendering" warning
     plt.close(figure)
+
+
+def test_the_gimbal_pictures_det_curve_is_the_libraries_det_at_any_yaw_and_roll():
+    """The picture draws det J against pitch once, at yaw = roll = 0: right only because det J
+    depends on the pitch alone."""
+    rng = np.random.default_rng(6)
+    pitches = np.linspace(-90, 90, 37)
+    for yaw, roll in rng.uniform(-180, 180, (5, 2)):
+        angles = np.stack([np.full(37, yaw), pitches, np.full(37, roll)], -1)
+        det = np.linalg.det(qe.euler_rate_jacobian(angles, "ZYX", degrees=True))
+        assert np.allclose(chapter.det_euler_rate_jacobian(pitches), det, atol=1e-12)
+    assert np.allclose(chapter.det_euler_rate_jacobian(pitches), -np.cos(np.radians(pitches)))
