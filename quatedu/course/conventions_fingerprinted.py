@@ -12,12 +12,13 @@ from collections.abc import Mapping
 
 import numpy as np
 import sympy as sp
+from matplotlib.lines import Line2D
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from scipy.spatial.transform import Rotation
 
 from .. import algebra, euler, rotation
 from .. import conventions as cv
-from .demo import Demo, panels
+from .demo import Demo, panels, remove_all
 from .exercise import check_choice, check_expression, check_function
 from .kit import AIRCRAFT_FACE_COLOURS, aircraft_triangles, bare_3d, presenter_mode  # noqa: F401  (re-exported for the presenter page)
 
@@ -380,21 +381,32 @@ def _turned_by(box, experiment, reading):
         return None
 
 
-def _draw_turned(ax, turn, title):
-    if turn is None:
-        ax.text2D(0.5, 0.5, "the box refuses", transform=ax.transAxes, ha="center", fontsize=14)
-        bare_3d(ax, title)
-        return None
-    triangles = np.array([[turn(vertex) for vertex in triangle] for triangle in aircraft_triangles()])
-    ax.add_collection3d(Poly3DCollection(triangles, facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5))
-    e_x = turn([1.0, 0.0, 0.0])
-    ax.plot(*np.transpose([[0, 0, 0], 1.4 * e_x]), color="tab:red", lw=3, label="where $e_x$ goes (×1.4)")
+#: The legend's one entry: the red line of each panel.
+E_X_LINE = dict(color="tab:red", lw=3, label="where $e_x$ goes (×1.4)")
+
+
+def _draw_world_axes(ax):
+    """The world's x, y and z as dotted grey lines, named; returns what it drew (drawn over the red
+    line where they meet: zorder a little above a line's 2, which a picture's later red line has)."""
+    drawn = []
     for axis, name in zip(np.eye(3), "xyz"):
-        ax.plot(*np.transpose([[0, 0, 0], 1.05 * axis]), color="0.6", lw=1, ls=":")
-        ax.text(*(1.12 * axis), name, color="0.4")
+        drawn.extend(ax.plot(*np.transpose([[0, 0, 0], 1.05 * axis]), color="0.6", lw=1, ls=":", zorder=2.01))
+        drawn.append(ax.text(*(1.12 * axis), name, color="0.4"))
+    return drawn
+
+
+def _draw_turned(ax, turn, title):
+    """The aircraft turned by ``turn`` and where e_x goes, or "the box refuses"; returns what it drew."""
+    if turn is None:
+        ax.set_title(title)
+        return [ax.text2D(0.5, 0.5, "the box refuses", transform=ax.transAxes, ha="center", fontsize=14)]
+    triangles = np.array([[turn(vertex) for vertex in triangle] for triangle in aircraft_triangles()])
+    drawn = [ax.add_collection3d(Poly3DCollection(triangles, facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5))]
+    e_x = turn([1.0, 0.0, 0.0])
+    drawn.extend(ax.plot(*np.transpose([[0, 0, 0], 1.4 * e_x]), **E_X_LINE))
     shown = [round(float(c), 2) + 0.0 for c in e_x]  # + 0.0: no "-0.00"
-    bare_3d(ax, f"{title}\neₓ → ({', '.join(f'{c:+.2f}' for c in shown)})")  # (plain text: no mathtext to parse anew)
-    return e_x
+    ax.set_title(f"{title}\neₓ → ({', '.join(f'{c:+.2f}' for c in shown)})")  # (plain text: no mathtext to parse anew)
+    return drawn
 
 
 def draw_which_convention(box_name, experiment, reading, figure=None):
@@ -404,16 +416,35 @@ def draw_which_convention(box_name, experiment, reading, figure=None):
     ``apply`` turns the aircraft or its ``to_matrix`` multiplies column vectors. The red line
     is where e_x goes; the dotted grey lines are the world axes.
     """
+    return which_convention_picture(figure)(box_name, experiment, reading)
+
+
+def which_convention_picture(figure=None):
+    """``draw_which_convention``'s two 3-D axes, their world axes and the legend, drawn once;
+    returns ``show(box_name, experiment, reading)``, which turns the aircraft in each panel
+    (or says the box refuses) and returns the figure."""
     fig, axes = panels(figure, (9, 4.6), "3d", "3d")
-    for n, (ax, box) in enumerate(zip(axes, (mystery_box(box_name), quatedu_box()))):
-        _draw_turned(ax, _turned_by(box, experiment, reading), box_name if n == 0 else "quatedu")
+    world = []
+    for ax in axes:
+        bare_3d(ax, "")
+        world.append(_draw_world_axes(ax))
         ax.view_init(elev=22, azim=-58)
-    handles, labels = fig.axes[-1].get_legend_handles_labels()
-    for legend in list(fig.legends):  # a redraw's figure keeps the last call's legend
+    for legend in list(fig.legends):  # a figure drawn into before keeps its last legend
         legend.remove()
-    fig.legend(handles, labels, loc="lower center", fontsize=10)
-    fig.suptitle(f"{experiment}, then {reading}", fontsize=12)
-    return fig
+    fig.legend(handles=[Line2D([], [], **E_X_LINE)], loc="lower center", fontsize=10)
+    moved = []
+
+    def show(box_name, experiment, reading):
+        remove_all(moved)
+        for n, (ax, box, world_axes) in enumerate(zip(axes, (mystery_box(box_name), quatedu_box()), world)):
+            turn = _turned_by(box, experiment, reading)
+            for artist in world_axes:  # (a box that refuses shows only that)
+                artist.set_visible(turn is not None)
+            moved.extend(_draw_turned(ax, turn, box_name if n == 0 else "quatedu"))
+        fig.suptitle(f"{experiment}, then {reading}", fontsize=12)
+        return fig
+
+    return show
 
 
 def _which_controls():
@@ -521,7 +552,8 @@ def check_jpl_product(answer):
     )
 
 
-DEMOS = {"which_convention": Demo(draw_which_convention, _which_controls)}
+DEMOS = {"which_convention": Demo(draw_which_convention, _which_controls, which_convention_picture,
+                                    moving=("box_name", "experiment", "reading"))}
 
 
 def which_convention_demo():

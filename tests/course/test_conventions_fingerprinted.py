@@ -345,3 +345,24 @@ def test_scipys_default_reading_of_quatedus_identity_is_a_half_turn_about_x():
         warnings.simplefilter("error")
         turn = Rotation.from_quat([1, 0, 0, 0])
     assert np.isclose(turn.magnitude(), np.pi) and np.allclose(np.abs(turn.as_rotvec() / np.pi), [1, 0, 0])
+
+
+def test_a_box_that_refuses_shows_only_that_and_the_next_call_draws_as_afresh(monkeypatch):
+    """No ready-made box refuses a call, but a learner's may: its panel says so, without the
+    aircraft or the world axes, and the picture's next call looks as a whole new draw does."""
+    from quatedu.course.demo import new_figure
+
+    first, reading = list(chapter.EXPERIMENTS)[0], chapter.READINGS[0]
+    turned_by = chapter._turned_by
+    widget = chapter.DEMOS["which_convention"].widget()
+    monkeypatch.setattr(chapter, "_turned_by", lambda box, *call: None if box.name == "box 2" else turned_by(box, *call))
+    widget.draw_into_figure({"box_name": "box 2", "experiment": first, "reading": reading})
+    refusing, quatedu = widget.figure.axes
+    assert [t.get_text() for t in refusing.texts if t.get_visible()] == ["the box refuses"]
+    assert not refusing.collections and not any(line.get_visible() for line in refusing.lines)
+    assert quatedu.collections and all(line.get_visible() for line in quatedu.lines)
+    widget.draw_into_figure({"box_name": "box 1", "experiment": first, "reading": reading})
+    widget.figure.canvas.draw()
+    fresh = chapter.draw_which_convention("box 1", first, reading, figure=new_figure())
+    fresh.canvas.draw()
+    assert np.array_equal(np.asarray(widget.figure.canvas.buffer_rgba()), np.asarray(fresh.canvas.buffer_rgba()))
