@@ -40,7 +40,7 @@ def draw_near_half_turn(angle_degrees, figure=None):
     ax.set(xlim=(10**2.5, 10**-8.5), ylim=(10**-18, 10),  # fixed, whatever the angle (and 180° − angle falls to the right)
            xlabel="180° − angle (degrees)  (180° drawn at 10⁻⁸)", ylabel="|q − q_true|  (0 drawn at 10⁻¹⁷)",
            title=f"{angle_degrees:.6g}°: naive {naive_text}, Shepperd {shepperd_here[0]:.1e}".replace("e-", "e−"))
-    ax.legend(loc="upper left")
+    ax.legend(loc="upper left", fontsize="small")  # (small: clear of the naive curve's top end)
     fig.subplots_adjust(bottom=0.15)  # (room for the two-part axis label)
     return fig
 

@@ -64,3 +64,18 @@ def test_exercise_slips_are_named(capsys):
     ):
         assert checker(wrong) is False
         assert words in capsys.readouterr().out
+
+
+def test_the_half_turn_legend_covers_no_point_of_either_curve():
+    """At every angle the dropdown offers, the legend sits where neither error curve runs."""
+    from quatedu.course.demo import new_figure
+
+    for angle in chapter._half_turn_controls()["angle_degrees"].options:
+        figure = chapter.draw_near_half_turn(angle, figure=new_figure())
+        figure.canvas.draw()
+        ax = figure.axes[0]
+        box = ax.get_legend().get_window_extent()
+        for line in ax.lines[:2]:  # the naive and the Shepperd curves
+            points = line.get_transform().transform(line.get_xydata())
+            inside = (points[:, 0] > box.x0) & (points[:, 0] < box.x1) & (points[:, 1] > box.y0) & (points[:, 1] < box.y1)
+            assert not inside.any(), f"at {angle}° the legend covers {inside.sum()} points of {line.get_label()!r}"
