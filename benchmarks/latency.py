@@ -8,7 +8,9 @@ the moment the demo's image has been replaced, decoded and painted. Then a drag:
 arrow keys 20 ms apart, timed from the last key to the last new image (a backlog would
 show here as a time that grows with BURST). On chapter 12's trackball (an ipympl canvas)
 STEPS steps of a mouse drag, each from the mousemove to the next picture drawn on the
-canvas, painted. Prints a table of medians and worsts.
+canvas, painted. Prints a table of medians and worsts, and beside each row (host) how long
+this machine took for one fixed piece of pure Python work just before it: when the host
+runs slower, every time in that row is slower too.
 Targets: median ≤ 100 ms, worst ≤ 250 ms. A benchmark, not a test.
 
     python benchmarks/latency.py [chapter or page names...]     (make latency)
@@ -112,6 +114,7 @@ def measure_drags(page, where):
         page.wait_for_timeout(500)
         box = canvas.bounding_box()
         x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        host = host_ms()
         page.mouse.move(x, y)
         page.mouse.down()
         times = []
@@ -126,7 +129,7 @@ def measure_drags(page, where):
         page.wait_for_timeout(1000)
         if canvas.evaluate("c => window.__canvasDrawn.get(c)") != before:  # its times would mean nothing
             print(f"{where}: the canvas keeps drawing with the mouse still", flush=True)
-        rows.append((where, number, "drag", times, None))
+        rows.append((where, number, "drag", times, None, host))
         print(_row(rows[-1]), flush=True)
     return rows
 
@@ -157,6 +160,20 @@ def wait_until_quiet(page, timeout=20.0):
     return time.monotonic() - started
 
 
+def host_ms():
+    """How long this machine takes, now, for one fixed piece of pure Python work (best of five).
+
+    A virtual machine's host can run it slower for minutes at a time with nothing busy
+    here; every time in a row measured then is slower too. Printed beside each row.
+    """
+    best = float("inf")
+    for _ in range(5):
+        started = time.perf_counter()
+        sum(n * n for n in range(100_000))
+        best = min(best, time.perf_counter() - started)
+    return 1e3 * best
+
+
 def measure(page, where):
     rows = []
     for number, demo in enumerate(demos(page), 1):
@@ -165,19 +182,20 @@ def measure(page, where):
         waited = wait_until_quiet(page)
         if waited > 0.6:
             print(f"{where} #{number}: waited {waited:.1f} s for the machine to be quiet", flush=True)
+        host = host_ms()
         forward = direction_away_from_the_end(demo, kind)
         times = []
         for n in range(STEPS):
             times.append(step(page, demo, kind, forward=forward if n < STEPS // 2 else not forward))
             page.wait_for_timeout(300)  # each step on its own, as a learner's single press is
         burst = page.evaluate(_BURST, [demo.element_handle(), BURST, 1500]) if kind == "slider" else None
-        rows.append((where, number, kind, times, burst))
+        rows.append((where, number, kind, times, burst, host))
         print(_row(rows[-1]), flush=True)
     return rows
 
 
 def _row(row):
-    where, number, kind, times, burst = row
+    where, number, kind, times, burst, host = row
     done = [t for t in times if t is not None]
     missed = len(times) - len(done)
     median = statistics.median(done) if done else float("nan")
@@ -185,7 +203,7 @@ def _row(row):
     flag = "" if not missed and median <= TARGET_MEDIAN_MS and worst <= TARGET_WORST_MS else "  <- over target"
     drag = f"{burst['settle']:6.0f} ms ({burst['images']} images)" if burst else "       -"
     missing = f"  {missed} steps never redrew" if missed else ""
-    return f"{where:<42} {number:>2} {kind:<9} {median:6.0f} ms {worst:6.0f} ms   {drag}{flag}{missing}"
+    return f"{where:<42} {number:>2} {kind:<9} {median:6.0f} ms {worst:6.0f} ms   {drag:<22}  {host:5.1f} ms{flag}{missing}"
 
 
 def chapters(page, names):
@@ -228,7 +246,7 @@ def main(wanted):
     chosen = lambda names: [n for n in names if not wanted or any(w in n for w in wanted)]  # noqa: E731
     print(f"one step of a demo's first control to new pixels, {STEPS} steps; drag: {BURST} keys 20 ms apart,"
           f" last key to last image.\ntargets: median ≤ {TARGET_MEDIAN_MS} ms, worst ≤ {TARGET_WORST_MS} ms\n")
-    print(f"{'page':<42} {'#':>2} {'control':<9} {'median':>9} {'worst':>9}   drag settles")
+    print(f"{'page':<42} {'#':>2} {'control':<9} {'median':>9} {'worst':>9}   {'drag settles':<22}  host")
     started, load_at_start = time.monotonic(), os.getloadavg()[0]
     with sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
