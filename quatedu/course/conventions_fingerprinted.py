@@ -386,8 +386,8 @@ E_X_LINE = dict(color="tab:red", lw=3, label="where $e_x$ goes (×1.4)")
 
 
 def _draw_world_axes(ax):
-    """The world's x, y and z as dotted grey lines, named; returns what it drew (drawn over the red
-    line where they meet: zorder a little above a line's 2, which a picture's later red line has)."""
+    """The world's x, y and z as dotted grey lines, named; returns what it drew. Their zorder,
+    2.01, is just above the red line's 2: drawn first, they still go over it where they meet."""
     drawn = []
     for axis, name in zip(np.eye(3), "xyz"):
         drawn.extend(ax.plot(*np.transpose([[0, 0, 0], 1.05 * axis]), color="0.6", lw=1, ls=":", zorder=2.01))
