@@ -42,15 +42,15 @@ class Camera:
         return self
 
     def _turn_locally(self, axis, angle):
-        if np.ndim(angle) != 0:  # a camera has one orientation: an array of angles would make many
+        turn = rotation.from_axis_angle(axis, angle)  # (which says what is wrong with an angle that is no number)
+        if turn.shape != (4,):  # a camera has one orientation: an array of angles would make many
             raise ValueError(f"angle must be one angle (a number, radians); got shape {np.shape(angle)}")
-        turn = rotation.from_axis_angle(axis, angle)
         self.orientation = algebra.normalize(algebra.multiply(self.orientation, turn))
         return self
 
-    # roll, yaw and pitch are not @validated: _turn_locally checks that their angle is one
-    # number and from_axis_angle checks it, by the same name; they are the camera's hot path
-    # (a million calls in a drag test)
+    # roll, yaw and pitch are not @validated: from_axis_angle checks their angle, by the same
+    # name, and _turn_locally that it was one; they are the camera's hot path (a million
+    # calls in a drag test)
 
     def roll(self, angle):
         """Turn about the camera's own z axis (its line of sight), radians."""
