@@ -123,6 +123,11 @@ def twist_limit_picture(limit, figure=None):
     dial.set_xticks(np.radians(ticks), [f"{t if t <= 180 else t - 360}°" for t in ticks])  # signed twist angles
     dial.set_xlim(0, 2 * np.pi)  # the whole dial, as a new polar axes has it (a redraw's are autoscaled)
     dial.set_ylim(0, 1)
+    bare_3d(ax, "")
+    ax.legend(handles=[Patch(color="0.8"), (Patch(color="tab:orange"), Patch(color="tab:cyan")),
+                       plt.Line2D([], [], color="k", ls="--")],
+              labels=["requested", "twist limited", "the arm's axis (nose)"],
+              handler_map={tuple: HandlerTuple(ndivide=None)}, loc="upper left", fontsize="small")
     moved = []
 
     def show(yaw, pitch, roll):
@@ -134,11 +139,7 @@ def twist_limit_picture(limit, figure=None):
         moved.extend(draw_body(ax, limited))
         nose = rotation.rotate(swing, ARM_AXIS)
         moved.extend(ax.plot(*np.transpose([[0, 0, 0], 1.1 * nose]), color="k", ls="--", lw=1))
-        bare_3d(ax, f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}° requested")
-        ax.legend(handles=[Patch(color="0.8"), (Patch(color="tab:orange"), Patch(color="tab:cyan")),
-                           plt.Line2D([], [], color="k", ls="--")],
-                  labels=["requested", "twist limited", "the arm's axis (nose)"],
-                  handler_map={tuple: HandlerTuple(ndivide=None)}, loc="upper left", fontsize="small")
+        ax.set_title(f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}° requested")
         moved.extend(dial.plot([angle, angle], [0, 1], color="0.5", ls="--", lw=2, label="twist requested"))
         moved.extend(dial.plot([clamped, clamped], [0, 0.9], color="tab:red", lw=3, label="twist allowed"))
         dial.set_title(f"twist about the nose: requested {_signed_degrees(angle)},\n"
