@@ -205,6 +205,6 @@ def cross_section_radius(points_deformed, original_points, at_x):
     on_ring = np.abs(original[:, 0] - at_x) <= RING_TOLERANCE * max(1.0, abs(at_x))
     if not on_ring.any():
         rings = np.unique(original[:, 0].round(9))
-        raise ValueError(f"no point of original_points lies at x = {at_x:g}; the rings are at x = {rings.tolist()}")
+        raise ValueError(f"at_x = {at_x:g}: no point of original_points lies there; the rings are at x = {rings.tolist()}")
     ring = deformed[..., on_ring, :]
     return np.linalg.norm(ring - ring.mean(axis=-2, keepdims=True), axis=-1).mean(axis=-1)

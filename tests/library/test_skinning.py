@@ -167,7 +167,7 @@ MATRICES, DQS = skinning.twisted_bones(1.0)
         (lambda: skinning.joint_weights(POINTS, width=0), "width must be a positive"),
         (lambda: skinning.cylinder_mesh(rings=1), "rings must be an integer >= 2"),
         (lambda: skinning.cylinder_mesh(radius=-1), "radius must be a positive"),
-        (lambda: skinning.cross_section_radius(POINTS, POINTS, 1.05), r"no point .* x = 1.05; the rings are at"),
+        (lambda: skinning.cross_section_radius(POINTS, POINTS, 1.05), r"at_x = 1.05: no point of original_points lies there; the rings are at"),
         (lambda: skinning.cross_section_radius(POINTS[:10], POINTS, 1.0), "the same n"),
         (lambda: skinning.twisted_bones(np.inf), "angle must be finite"),
     ],
