@@ -9,12 +9,13 @@ times faster than building a figure, and it is all a chapter has to know.
 The live demo (``Demo.widget``) is the controls above an ``ipywidgets.Image``. Its
 first image is drawn at once, so that a page executed without a browser (nbval,
 nbconvert, papermill, Voilà, the static site) holds it. After that a control's change
-only records the latest values and wakes a render thread, which draws them, renders
-the figure with Agg (``Layers``: the still parts, such as ticks and their labels, and
-the legends, tables and titles that say what they said before, are kept as pixels, and
-only what moved is drawn again; a legend asked for again as it was is put back, not made
-anew) and sends PNG bytes to the image: a fast drag drops the values it had no time
-for, instead of queueing them. A drawing function that makes
+records the latest values and wakes a render thread, which draws them, renders the
+figure with Agg (``Layers``: the still parts, such as ticks and their labels, and the
+legends, tables and titles that say what they said before, are kept as pixels, and only
+what moved is drawn again; a legend asked for again as it was is put back, not made
+anew) and sends PNG bytes to the image. The change waits for that picture before the
+kernel goes idle, and values that come in meanwhile replace each other: a fast drag
+drops the values it had no time for, instead of queueing them. A drawing function that makes
 the live demo fast keeps its axes' limits and its legends' places fixed (an autoscaled
 limit or a ``loc="best"`` legend follows the data, so it is drawn again every time)
 and draws many like lines as one collection. There is no Output widget, no pyplot figure
@@ -51,6 +52,8 @@ DEMO_STYLE = ("<style>.quatedu-demo .noUi-state-tap .noUi-connect, .quatedu-demo
               " { transition: none; }</style>")
 #: zlib level of the PNG: 1 encodes several times faster than the default, a little larger.
 PNG_COMPRESSION = 1
+#: Seconds a control's change waits for its picture before the kernel goes on (see LiveFigure._changed).
+PICTURE_WAIT = 1.0
 
 
 @dataclass(frozen=True)
@@ -493,7 +496,17 @@ class LiveFigure(ipywidgets.VBox):
         self.render(self.values())  # the first image, now: a page executed without a browser keeps it
         self.renderer = LatestOnly(self.render, on_error=self._show_error)
         for control in controls.values():
-            control.observe(lambda _change: self.renderer.submit(self.values()), "value")
+            control.observe(self._changed, "value")
+
+    def _changed(self, _change):
+        """A control moved: the render thread draws the latest values, and the change waits for
+        that picture (at most PICTURE_WAIT), so that the kernel says it is idle only once the
+        picture is on its way. JupyterLab redraws its toolbar's kernel status at busy and at idle;
+        after the picture, that redraw no longer keeps it waiting. And ipywidgets sends a
+        control's next value only after the idle: during a drag, the values that came in
+        meanwhile wait in the browser, where only the latest of them is kept."""
+        self.renderer.submit(self.values())
+        self.renderer.wait(PICTURE_WAIT)
 
     def values(self):
         return {name: control.value for name, control in self.controls.items()}
@@ -592,7 +605,10 @@ class LatestOnly:
                     self._idle.set()
 
     def wait(self, timeout=None):
-        """Wait until the latest values submitted are done; False if ``timeout`` (s) passed first."""
+        """Wait until the latest values submitted are done; False if ``timeout`` (s) passed first,
+        or at once if called from the work itself, which cannot wait for itself."""
+        if threading.current_thread() is self._thread:
+            return False
         return self._idle.wait(timeout)
 
 

@@ -43,6 +43,33 @@ def test_a_live_demo_shows_its_first_image_at_once_and_a_new_one_for_a_change():
     assert not any(isinstance(child, ipywidgets.Output) for child in widget.children)  # nbclient#312
 
 
+def test_a_change_returns_only_once_its_picture_is_sent():
+    # The kernel says it is idle when the change's handler returns: the picture is sent before
+    # that, so JupyterLab's redraw at idle does not hold it back, and ipywidgets sends the next
+    # value of a drag only after it.
+    def draw(angle, figure=None):
+        from quatedu.course.demo import panels
+
+        fig, ax = panels(figure, (3, 2), None)
+        ax.plot([0, 1], [0, angle])
+        ax.set_ylim(-1, 1)
+        return fig
+
+    widget = Demo(draw, lambda: {"angle": slider(0.0, -1.0, 1.0, 0.1, "angle")}).widget()
+    for angle in (0.5, -0.3, 0.9):
+        before = bytes(widget.image.value)
+        widget.controls["angle"].value = angle
+        assert bytes(widget.image.value) != before  # no waiting here: the change itself waited
+
+
+def test_work_that_waits_for_itself_goes_on():
+    answers = []
+    worker = LatestOnly(lambda values: answers.append(worker.wait()))  # no timeout: it would hang
+    worker.submit(1)
+    assert worker.wait(10)
+    assert answers == [False]
+
+
 def test_an_error_in_a_redraw_is_shown_in_the_demo():
     def draw(angle, figure=None):
         from quatedu.course.demo import panels
