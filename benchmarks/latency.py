@@ -10,7 +10,9 @@ show here as a time that grows with BURST). On chapter 12's trackball (an ipympl
 STEPS steps of a mouse drag, each from the mousemove to the next picture drawn on the
 canvas, painted. Prints a table of medians and worsts, and beside each row (host) how long
 this machine took for one fixed piece of pure Python work just before it: when the host
-runs slower, every time in that row is slower too.
+runs slower, every time in that row is slower too. Before each demo it waits until the
+machine is quiet and its host runs at its usual speed (a virtual machine's host has slow
+stretches lasting minutes); a row it had to measure in a slow stretch says so.
 Targets: median ≤ 100 ms, worst ≤ 250 ms. A benchmark, not a test.
 
     python benchmarks/latency.py [chapter or page names...]     (make latency)
@@ -46,6 +48,8 @@ STEPS = 12
 BURST = 10
 TARGET_MEDIAN_MS, TARGET_WORST_MS = 100, 250
 QUIET = 0.10  # of both cores' time busy: what wait_until_quiet waits for
+HOST_SLOWER = 1.25  # host_ms this much above the fastest this run has seen: a slow stretch
+HOST_PATIENCE = 90.0  # seconds to wait for a slow stretch to end before measuring anyway
 
 # the times of the image's changes after a burst of keys, until it has been quiet for a while
 _BURST = """async ([demo, presses, quietMs]) => {
@@ -114,7 +118,7 @@ def measure_drags(page, where):
         page.wait_for_timeout(500)
         box = canvas.bounding_box()
         x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
-        host = host_ms()
+        host, slow = wait_for_usual_speed(f"{where} #{number} drag")
         page.mouse.move(x, y)
         page.mouse.down()
         times = []
@@ -129,7 +133,7 @@ def measure_drags(page, where):
         page.wait_for_timeout(1000)
         if canvas.evaluate("c => window.__canvasDrawn.get(c)") != before:  # its times would mean nothing
             print(f"{where}: the canvas keeps drawing with the mouse still", flush=True)
-        rows.append((where, number, "drag", times, None, host))
+        rows.append((where, number, "drag", times, None, host, slow))
         print(_row(rows[-1]), flush=True)
     return rows
 
@@ -174,6 +178,25 @@ def host_ms():
     return 1e3 * best
 
 
+_fastest_host = [float("inf")]
+
+
+def wait_for_usual_speed(where):
+    """Wait until the host runs at its usual speed: host_ms() within HOST_SLOWER of the fastest
+    this run has seen, for at most HOST_PATIENCE seconds. Returns (host_ms, still slow)."""
+    started = time.monotonic()
+    while True:
+        host = host_ms()
+        _fastest_host[0] = min(_fastest_host[0], host)
+        slow = host > HOST_SLOWER * _fastest_host[0]
+        if not slow or time.monotonic() - started > HOST_PATIENCE:
+            if time.monotonic() - started > 1:
+                print(f"{where}: waited {time.monotonic() - started:.0f} s for a slow stretch of the host to end"
+                      + (" (it had not)" if slow else ""), flush=True)
+            return host, slow
+        time.sleep(2)
+
+
 def measure(page, where):
     rows = []
     for number, demo in enumerate(demos(page), 1):
@@ -182,20 +205,20 @@ def measure(page, where):
         waited = wait_until_quiet(page)
         if waited > 0.6:
             print(f"{where} #{number}: waited {waited:.1f} s for the machine to be quiet", flush=True)
-        host = host_ms()
+        host, slow = wait_for_usual_speed(f"{where} #{number}")
         forward = direction_away_from_the_end(demo, kind)
         times = []
         for n in range(STEPS):
             times.append(step(page, demo, kind, forward=forward if n < STEPS // 2 else not forward))
             page.wait_for_timeout(300)  # each step on its own, as a learner's single press is
         burst = page.evaluate(_BURST, [demo.element_handle(), BURST, 1500]) if kind == "slider" else None
-        rows.append((where, number, kind, times, burst, host))
+        rows.append((where, number, kind, times, burst, host, slow))
         print(_row(rows[-1]), flush=True)
     return rows
 
 
 def _row(row):
-    where, number, kind, times, burst, host = row
+    where, number, kind, times, burst, host, slow = row
     done = [t for t in times if t is not None]
     missed = len(times) - len(done)
     median = statistics.median(done) if done else float("nan")
@@ -203,7 +226,9 @@ def _row(row):
     flag = "" if not missed and median <= TARGET_MEDIAN_MS and worst <= TARGET_WORST_MS else "  <- over target"
     drag = f"{burst['settle']:6.0f} ms ({burst['images']} images)" if burst else "       -"
     missing = f"  {missed} steps never redrew" if missed else ""
-    return f"{where:<42} {number:>2} {kind:<9} {median:6.0f} ms {worst:6.0f} ms   {drag:<22}  {host:5.1f} ms{flag}{missing}"
+    stretch = "  (in a slow stretch of the host)" if slow else ""
+    return (f"{where:<42} {number:>2} {kind:<9} {median:6.0f} ms {worst:6.0f} ms   {drag:<22}  {host:5.1f} ms"
+            f"{flag}{missing}{stretch}")
 
 
 def chapters(page, names):
