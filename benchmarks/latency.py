@@ -12,7 +12,8 @@ canvas, painted. Prints a table of medians and worsts, and beside each row (host
 this machine took for one fixed piece of pure Python work just before it: when the host
 runs slower, every time in that row is slower too. Before each demo it waits until the
 machine is quiet and its host runs at its usual speed (a virtual machine's host has slow
-stretches lasting minutes); a row it had to measure in a slow stretch says so.
+stretches lasting minutes); a row it had to measure in a slow stretch says so, and at
+the end it lists the rows measured while the host ran slower than its fastest in the run.
 Targets: median ≤ 100 ms, worst ≤ 250 ms. A benchmark, not a test.
 
     python benchmarks/latency.py [chapter or page names...]     (make latency)
@@ -237,15 +238,17 @@ def chapters(page, names):
     lab = Server([sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
                   f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={ROOT}", "--LabApp.expose_app_in_browser=True",
                   *root_flag()], env, port, token, f"/api/status?token={token}")  # fmt: skip
+    rows = []
     try:
         for name in names:
             open_notebook(page, lab, name)
             run_all(page)
-            measure(page, f"notebooks/{name}")
-            measure_drags(page, f"notebooks/{name}")
+            rows += measure(page, f"notebooks/{name}")
+            rows += measure_drags(page, f"notebooks/{name}")
             shut_down_kernel(page)
     finally:
         lab.stop()
+    return rows
 
 
 def presenter_pages(page, names):
@@ -253,16 +256,18 @@ def presenter_pages(page, names):
     port = free_port()
     voila = Server([sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
                     str(ROOT / "demos")], env, port, "", "/")  # fmt: skip
+    rows = []
     try:
         for name in names:
             page.goto(f"{voila.base}/voila/render/{name}", timeout=120_000)
             page.locator(".quatedu-demo img.widget-image").first.wait_for(timeout=120_000)
             page.wait_for_timeout(1000)
-            measure(page, f"demos/{name} (Voilà)")
-            measure_drags(page, f"demos/{name} (Voilà)")
+            rows += measure(page, f"demos/{name} (Voilà)")
+            rows += measure_drags(page, f"demos/{name} (Voilà)")
             page.goto("about:blank")  # Voilà stops the page's kernel
     finally:
         voila.stop()
+    return rows
 
 
 def main(wanted):
@@ -276,9 +281,16 @@ def main(wanted):
     with sync_playwright() as playwright:
         browser = playwright.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
         page = browser.new_context(viewport={"width": 1400, "height": 1000}).new_page()
-        chapters(page, chosen(notebooks_with_demos("notebooks")))
-        presenter_pages(page, chosen(notebooks_with_demos("demos")))
+        rows = chapters(page, chosen(notebooks_with_demos("notebooks")))
+        rows += presenter_pages(page, chosen(notebooks_with_demos("demos")))
         browser.close()
+    # a run that starts in a slow stretch takes it for the usual speed until it has seen better
+    slower = [row for row in rows if row[5] > HOST_SLOWER * _fastest_host[0]]
+    if slower:
+        print(f"\nmeasured while the host ran more than {HOST_SLOWER:g} times slower than its fastest"
+              f" in this run ({_fastest_host[0]:.1f} ms):")
+        for row in slower:
+            print(_row(row))
     print(f"\n({time.monotonic() - started:.0f} s; load average {os.getloadavg()[0]:.1f} at the end,"
           f" {load_at_start:.1f} at the start: on 2 cores, anything above 1 shows in these times)")
 
