@@ -29,6 +29,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import NamedTuple
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "tests"), str(ROOT / "tests" / "browser")]
@@ -51,6 +52,20 @@ TARGET_MEDIAN_MS, TARGET_WORST_MS = 100, 250
 QUIET = 0.10  # of both cores' time busy: what wait_until_quiet waits for
 HOST_SLOWER = 1.25  # host_ms this much above the fastest this run has seen: a slow stretch
 HOST_PATIENCE = 90.0  # seconds to wait for a slow stretch to end before measuring anyway
+
+
+class Row(NamedTuple):
+    """One demo's measurement: its steps' times (ms, None for a step that never redrew), the
+    drag burst's result (sliders only), and the host's speed just before it."""
+
+    where: str
+    number: int
+    kind: str
+    times: list
+    burst: dict | None
+    host: float
+    slow: bool
+
 
 # the times of the image's changes after a burst of keys, until it has been quiet for a while
 _BURST = """async ([demo, presses, quietMs]) => {
@@ -134,7 +149,7 @@ def measure_drags(page, where):
         page.wait_for_timeout(1000)
         if canvas.evaluate("c => window.__canvasDrawn.get(c)") != before:  # its times would mean nothing
             print(f"{where}: the canvas keeps drawing with the mouse still", flush=True)
-        rows.append((where, number, "drag", times, None, host, slow))
+        rows.append(Row(where, number, "drag", times, None, host, slow))
         print(_row(rows[-1]), flush=True)
     return rows
 
@@ -190,9 +205,10 @@ def wait_for_usual_speed(where):
         host = host_ms()
         _fastest_host[0] = min(_fastest_host[0], host)
         slow = host > HOST_SLOWER * _fastest_host[0]
-        if not slow or time.monotonic() - started > HOST_PATIENCE:
-            if time.monotonic() - started > 1:
-                print(f"{where}: waited {time.monotonic() - started:.0f} s for a slow stretch of the host to end"
+        waited = time.monotonic() - started
+        if not slow or waited > HOST_PATIENCE:
+            if waited > 1:
+                print(f"{where}: waited {waited:.0f} s for a slow stretch of the host to end"
                       + (" (it had not)" if slow else ""), flush=True)
             return host, slow
         time.sleep(2)
@@ -213,7 +229,7 @@ def measure(page, where):
             times.append(step(page, demo, kind, forward=forward if n < STEPS // 2 else not forward))
             page.wait_for_timeout(300)  # each step on its own, as a learner's single press is
         burst = page.evaluate(_BURST, [demo.element_handle(), BURST, 1500]) if kind == "slider" else None
-        rows.append((where, number, kind, times, burst, host, slow))
+        rows.append(Row(where, number, kind, times, burst, host, slow))
         print(_row(rows[-1]), flush=True)
     return rows
 
@@ -285,7 +301,7 @@ def main(wanted):
         rows += presenter_pages(page, chosen(notebooks_with_demos("demos")))
         browser.close()
     # a run that starts in a slow stretch takes it for the usual speed until it has seen better
-    slower = [row for row in rows if row[5] > HOST_SLOWER * _fastest_host[0]]
+    slower = [row for row in rows if row.host > HOST_SLOWER * _fastest_host[0]]
     if slower:
         print(f"\nmeasured while the host ran more than {HOST_SLOWER:g} times slower than its fastest"
               f" in this run ({_fastest_host[0]:.1f} ms):")

@@ -24,7 +24,9 @@ def test_a_fast_drag_drops_stale_values_and_ends_on_the_latest():
     assert len(done) <= 3  # the one under way, perhaps one more, the latest: no backlog
 
 
-def test_a_live_demo_shows_its_first_image_at_once_and_a_new_one_for_a_change():
+def _line_demo():
+    """A demo of one slider, angle, drawn as a line rising to it."""
+
     def draw(angle, figure=None):
         from quatedu.course.demo import panels
 
@@ -33,7 +35,11 @@ def test_a_live_demo_shows_its_first_image_at_once_and_a_new_one_for_a_change():
         ax.set_ylim(-1, 1)
         return fig
 
-    widget = Demo(draw, lambda: {"angle": slider(0.0, -1.0, 1.0, 0.1, "angle")}).widget()
+    return Demo(draw, lambda: {"angle": slider(0.0, -1.0, 1.0, 0.1, "angle")})
+
+
+def test_a_live_demo_shows_its_first_image_at_once_and_a_new_one_for_a_change():
+    widget = _line_demo().widget()
     first = bytes(widget.image.value)
     assert first.startswith(b"\x89PNG")
     widget.controls["angle"].value = 0.5
@@ -47,15 +53,7 @@ def test_a_change_returns_only_once_its_picture_is_sent():
     # The kernel says it is idle when the change's handler returns: the picture is sent before
     # that, so JupyterLab's redraw at idle does not hold it back, and ipywidgets sends the next
     # value of a drag only after it.
-    def draw(angle, figure=None):
-        from quatedu.course.demo import panels
-
-        fig, ax = panels(figure, (3, 2), None)
-        ax.plot([0, 1], [0, angle])
-        ax.set_ylim(-1, 1)
-        return fig
-
-    widget = Demo(draw, lambda: {"angle": slider(0.0, -1.0, 1.0, 0.1, "angle")}).widget()
+    widget = _line_demo().widget()
     for angle in (0.5, -0.3, 0.9):
         before = bytes(widget.image.value)
         widget.controls["angle"].value = angle
