@@ -14,11 +14,19 @@ $(INSTALLED): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[course,test,dev]'
 	touch $(INSTALLED)
 
-lab: $(INSTALLED)
+# The course's Lab leaves out Lab's busy favicon. Every step of a demo's slider is a message to
+# the kernel, so the tab's icon would flicker between hourglass and logo several times a second,
+# and each swap costs the page time before the new picture shows (README, "Speed").
+LABCONFIG := $(VENV)/etc/jupyter/labconfig/page_config.json
+$(LABCONFIG): $(INSTALLED)
+	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyterlab/application-extension:faviconbusy
+	touch $(LABCONFIG)
+
+lab: $(INSTALLED) $(LABCONFIG)
 	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 $(ROOT_FLAG)
 
 # Everything: library, course, docstrings, every notebook (nbval), the browser and the site.
-test: $(INSTALLED)
+test: $(INSTALLED) $(LABCONFIG)
 	$(BIN)/python -m pytest
 
 # The edit loop: library and course tests and docstrings; no notebooks, browser, site or slow tests.
@@ -45,7 +53,7 @@ benchmark: $(INSTALLED)
 	$(BIN)/python benchmarks/widgets.py
 
 # What a learner waits for: one step of each demo's control to new pixels, in chromium (Lab and Voilà).
-latency: $(INSTALLED)
+latency: $(INSTALLED) $(LABCONFIG)
 	$(BIN)/python benchmarks/latency.py
 
 strip: $(INSTALLED)

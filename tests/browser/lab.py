@@ -50,6 +50,27 @@ def run_all(page, timeout_ms=180_000):
     page.wait_for_timeout(1500)  # let the last widget views render
 
 
+# The course's Lab leaves out Lab's busy favicon (Makefile, LABCONFIG): without that, the tab's
+# icon would swap between hourglass and logo at every step of a demo.
+_WATCH_TAB_ICON = """() => {
+  window.__tabIconChanges = 0;
+  const icon = node => node.nodeType === 1 && node.matches('link.favicon');
+  new MutationObserver(changes => {
+    window.__tabIconChanges += changes.filter(change => icon(change.target)
+      || [...change.addedNodes, ...change.removedNodes].some(icon)).length;
+  }).observe(document.head, {subtree: true, childList: true, attributes: true, attributeFilter: ['rel']});
+}"""
+
+
+def watch_the_tab_icon(page):
+    page.evaluate(_WATCH_TAB_ICON)
+
+
+def tab_icon_changes(page):
+    """How often the page's icon links changed since ``watch_the_tab_icon``."""
+    return page.evaluate("() => window.__tabIconChanges")
+
+
 def shut_down_kernel(page):
     page.evaluate("window.jupyterapp.shell.currentWidget.sessionContext.shutdown()")
 

@@ -1,7 +1,8 @@
 """Every chapter with a widget, opened in JupyterLab in a real browser, as a learner would.
 
 Run All, wait for the kernel, then: no error output, no "Loading widget…", every slider
-drawn, every demo's first control, moved as a learner does, changes its image, and every jshtml animation
+drawn, every demo's first control, moved as a learner does, changes its image (and the
+tab's icon stays as it was: the course's Lab has no busy favicon), and every jshtml animation
 has its controls and changes its image on "Next frame". Screenshots go to
 tests/browser/screenshots/. Chapters are found automatically: any notebook that calls
 a chapter demo (``*_demo()``) is tested.
@@ -19,6 +20,8 @@ from lab import (
     open_notebook,
     run_all,
     shut_down_kernel,
+    tab_icon_changes,
+    watch_the_tab_icon,
 )
 from mouse import drag_across
 
@@ -28,6 +31,7 @@ BROKEN_WIDGET_TEXTS = ("Loading widget", "Error displaying widget", "Model not f
 @pytest.mark.parametrize("name", notebooks_with_demos())
 def test_chapter_runs_and_its_widgets_respond(page, lab, screenshots, name):
     open_notebook(page, lab, name)
+    watch_the_tab_icon(page)
     run_all(page)
     assert error_outputs(page) == [], f"{name} shows error output"
     text = page.inner_text(".jp-Notebook")
@@ -41,6 +45,9 @@ def test_chapter_runs_and_its_widgets_respond(page, lab, screenshots, name):
         demo.locator(DEMO_IMAGE).first.wait_for(timeout=30_000)
         assert nudge_and_wait(page, demo) is not None, f"{name}: moving a demo's first control did not change its image"
         assert error_outputs(page) == [], f"{name}: moving a control shows an error"
+    assert tab_icon_changes(page) == 0, (
+        f"{name}: the tab's icon changed while the kernel worked; `make test` and `make lab` run Lab"
+        " without its busy favicon (Makefile, LABCONFIG)")
 
     for animation in page.locator(".animation").all():
         assert animation.locator(".anim-controls button").count() >= 8, f"{name}: animation controls missing"
