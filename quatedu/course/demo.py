@@ -15,7 +15,9 @@ legends, tables and titles that say what they said before, are kept as pixels, a
 what moved is drawn again; a legend asked for again as it was is put back, not made
 anew) and sends PNG bytes to the image. The change waits for that picture before the
 kernel goes idle, and values that come in meanwhile replace each other: a fast drag
-drops the values it had no time for, instead of queueing them. A drawing function that makes
+drops the values it had no time for, instead of queueing them. Once built, a demo freezes
+what the kernel holds (``keep_full_collections_short``), so that the full garbage
+collections a drag brings due walk only what was made since. A drawing function that makes
 the live demo fast keeps its axes' limits and its legends' places fixed (an autoscaled
 limit or a ``loc="best"`` legend follows the data, so it is drawn again every time)
 and draws many like lines as one collection. There is no Output widget, no pyplot figure
@@ -26,6 +28,7 @@ makes nbclient stall (jupyter/nbclient#312).
 the tests and benchmarks/widgets.py make headlessly.
 """
 
+import gc
 import html
 import struct
 import threading
@@ -478,6 +481,22 @@ def _chunk(kind, data):
     return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
 
 
+def keep_full_collections_short():
+    """Move every object the kernel holds now into the garbage collector's permanent generation.
+
+    A chapter's kernel holds a great many objects (sympy's expressions and caches, the
+    chapter's figures, its data), and CPython's full collection walks every one of them.
+    Each step of a demo leaves a few objects that outlive the young collections, so every
+    twenty or so steps a full one comes due in the middle of a step and delays its picture
+    by as long as that walk takes. Frozen (``gc.freeze``), the objects held now are left out
+    of every later collection, which walks only what was made since. They are still freed
+    when their last reference goes; only garbage in a reference cycle among them would stay,
+    so what is garbage now is collected first. A live demo calls this once it is built.
+    """
+    gc.collect()
+    gc.freeze()
+
+
 class LiveFigure(ipywidgets.VBox):
     """A live demo's widget: its controls, an image of its persistent figure, and a message line."""
 
@@ -497,6 +516,7 @@ class LiveFigure(ipywidgets.VBox):
         self.renderer = LatestOnly(self.render, on_error=self._show_error)
         for control in controls.values():
             control.observe(self._changed, "value")
+        keep_full_collections_short()
 
     def _changed(self, _change):
         """A control moved: the render thread draws the latest values, and the change waits for

@@ -9,7 +9,7 @@ import numpy as np
 from .. import rotation
 from ..rotation import IDENTITY
 from ..trackball import ArcBall, BellTrackball, NaiveTrackball
-from .demo import Demo, LatestOnly, Layers, empty, panels
+from .demo import Demo, LatestOnly, Layers, empty, keep_full_collections_short, panels
 from .exercise import check, check_choice, check_expression, check_function
 from .kit import bare_3d, body_legend, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
 
@@ -113,6 +113,7 @@ class TrackballDemo:
         canvas.mpl_connect("motion_notify_event", self.drag)
         canvas.mpl_connect("button_release_event", self.release)
         draw_trackball_view(self.axes, self.rotation)  # the first picture, now (the canvas draws it when shown)
+        keep_full_collections_short()
 
     def _screen_point(self, event):
         return (event.x, self.figure.bbox.height - event.y)

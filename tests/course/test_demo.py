@@ -1,7 +1,9 @@
 """The Demo machinery shared by the chapters: a live demo keeps up with a hand."""
 
+import gc
 import threading
 import time
+import weakref
 
 import ipywidgets
 
@@ -58,6 +60,24 @@ def test_a_change_returns_only_once_its_picture_is_sent():
         before = bytes(widget.image.value)
         widget.controls["angle"].value = angle
         assert bytes(widget.image.value) != before  # no waiting here: the change itself waited
+
+
+def test_a_live_demo_leaves_what_the_kernel_held_out_of_later_collections():
+    held_before = [[]]  # a container the collector tracks, made before the demo
+    widget = _line_demo().widget()
+    tracked = gc.get_objects()  # every generation but the permanent one
+    assert not any(obj is held_before for obj in tracked), "what the kernel held before the demo was not frozen"
+    assert not any(obj is widget.figure for obj in tracked), "the demo's own figure was not frozen"
+
+    class Node:
+        pass
+
+    node = Node()
+    node.me = node  # garbage in a cycle, made after the demo: later collections still find it
+    alive = weakref.ref(node)
+    del node
+    gc.collect()
+    assert alive() is None
 
 
 def test_work_that_waits_for_itself_goes_on():
