@@ -90,6 +90,19 @@ class Demo:
         return calls
 
 
+#: The artists a picture's ``show`` changes, marked by ``moves``: a live demo redraws only these.
+MOVING = weakref.WeakSet()
+
+
+def moves(*artists):
+    """Mark the artists a picture's ``show`` updates (with ``set_data``, ``set_text``, ...): the
+    live demo draws everything else once, and only these on each step. Returns the first artist,
+    so that ``line = moves(ax.plot(...)[0])`` reads as the drawing it is."""
+    for artist in artists:
+        MOVING.add(artist)
+    return artists[0] if artists else None
+
+
 def new_figure(dpi=DEMO_DPI):
     """A figure drawn by Agg alone: pyplot never sees it, so no backend displays it by itself."""
     from matplotlib.figure import Figure
