@@ -1,0 +1,146 @@
+"""The course's prose as gettext catalogs: English notebooks in, translated notebooks out.
+
+The English notebooks are the source. Each markdown cell is cut into blocks (paragraphs,
+list items, headings, tables, display formulas: whatever blank lines separate, a fenced
+code block or a ``$$ … $$`` formula kept whole), and each block that holds words is one
+message of a PO file, with the cell's id as its context. A translated notebook is the
+English one with each markdown block replaced by its translation; its code cells are the
+English ones, byte for byte. Paragraph-sized messages keep a translator's unit small (an
+edited sentence makes one paragraph fuzzy, not a whole cell) and whole (a formula or a
+link is never cut in two, so it can be checked to come through unchanged).
+
+    python translations/prose.py update zh_CN   # write/refresh translations/zh_CN/*/NN-….po
+    python translations/prose.py build zh_CN    # write notebooks/zh-CN/ and demos/zh-CN/
+
+``update`` keeps every translation whose English is unchanged; with GNU gettext's
+``msgmerge`` on the PATH, a changed paragraph keeps its old translation marked fuzzy.
+"""
+
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import nbformat
+import polib
+
+ROOT = Path(__file__).resolve().parents[1]
+HERE = Path(__file__).resolve().parent
+#: What is translated: the chapters and the presenter pages.
+SOURCES = ("notebooks", "demos")
+#: A language's folder name in the course (BCP 47, as Jupyter and the site spell it), by gettext's.
+FOLDERS = {"zh_CN": "zh-CN", "zh_TW": "zh-TW"}
+
+_FENCE = re.compile(r"^(```|~~~)")
+_MATH = re.compile(r"\$\$.*?\$\$|\$[^$\n]+\$", re.S)
+
+
+def blocks(markdown):
+    """The markdown cut at blank lines, keeping fenced code and $$ formulas whole: [(block, separator)]."""
+    lines = markdown.split("\n")
+    out, current, fence, math = [], [], False, False
+    for line in lines:
+        if not fence and not math and line.strip() == "":
+            if current:
+                out.append(["\n".join(current), "\n\n"])
+                current = []
+            elif out:
+                out[-1][1] += "\n"
+            continue
+        current.append(line)
+        if _FENCE.match(line.strip()):
+            fence = not fence
+        elif not fence and line.strip().count("$$") % 2 == 1:
+            math = not math
+    if current:
+        out.append(["\n".join(current), ""])
+    elif out:
+        out[-1][1] = out[-1][1][:-1]  # the text's own ending, kept
+    return [tuple(pair) for pair in out]
+
+
+def has_words(block):
+    """Whether a block says anything to translate (not a bare formula, rule or code fence)."""
+    if _FENCE.match(block.strip()):
+        return False
+    return re.search(r"[A-Za-z]{2,}", _MATH.sub("", block)) is not None
+
+
+def sources():
+    """Every English notebook the course translates, as paths relative to the repository."""
+    for folder in SOURCES:
+        yield from (path.relative_to(ROOT) for path in sorted((ROOT / folder).glob("*.ipynb")))
+
+
+def catalog_path(language, source):
+    return HERE / language / source.parent / (source.stem + ".po")
+
+
+def template(source):
+    """The PO template of one notebook: every block with words, its cell's id as context."""
+    notebook = nbformat.read(ROOT / source, as_version=4)
+    pot = polib.POFile(wrapwidth=0)
+    pot.metadata = {"Content-Type": "text/plain; charset=UTF-8", "Content-Transfer-Encoding": "8bit"}
+    seen = set()
+    for cell in notebook.cells:
+        if cell.cell_type != "markdown":
+            continue
+        for block, _ in blocks(cell.source):
+            if has_words(block) and (cell.id, block) not in seen:
+                seen.add((cell.id, block))
+                pot.append(polib.POEntry(msgctxt=cell.id, msgid=block, msgstr="",
+                                         occurrences=[(str(source), cell.id)]))
+    return pot
+
+
+def update(language):
+    """Write or refresh each notebook's catalog from its English (msgmerge's fuzzy matching if present)."""
+    for source in sources():
+        pot, path = template(source), catalog_path(language, source)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if not path.exists():
+            pot.metadata["Language"] = language
+            pot.save(str(path))
+        elif shutil.which("msgmerge"):
+            with tempfile.NamedTemporaryFile("w", suffix=".pot", delete=False) as file:
+                file.write(str(pot))
+            subprocess.run(["msgmerge", "--quiet", "--update", "--backup=none", "--no-wrap",
+                            "--previous", str(path), file.name], check=True)
+            Path(file.name).unlink()
+        else:
+            po = polib.pofile(str(path), wrapwidth=0)
+            po.merge(pot)
+            po.save(str(path))
+
+
+def translations(language, source):
+    """{(cell id, English block): translation} of the current, non-fuzzy entries."""
+    po = polib.pofile(str(catalog_path(language, source)), wrapwidth=0)
+    return {(entry.msgctxt, entry.msgid): entry.msgstr for entry in po
+            if entry.msgstr and not entry.fuzzy and not entry.obsolete}
+
+
+def translated(language, source):
+    """The notebook with its prose translated (untranslated blocks stay English); code untouched."""
+    notebook = nbformat.read(ROOT / source, as_version=4)
+    table = translations(language, source)
+    notebook.metadata["language_info_translation"] = FOLDERS[language]
+    for cell in notebook.cells:
+        if cell.cell_type == "markdown":
+            cell.source = "".join(table.get((cell.id, block), block) + separator
+                                  for block, separator in blocks(cell.source))
+    return notebook
+
+
+def build(language):
+    for source in sources():
+        target = ROOT / source.parent / FOLDERS[language] / source.name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        nbformat.write(translated(language, source), target)
+
+
+if __name__ == "__main__":
+    command, language = sys.argv[1:3]
+    {"update": update, "build": build}[command](language)
