@@ -6,7 +6,7 @@ INSTALLED := $(VENV)/.installed
 # jupyter refuses to run as root unless told; CI runs as root.
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-.PHONY: lab test check lint demo site figures benchmark latency strip hooks clean
+.PHONY: lab lab-zh translations test check lint demo site figures benchmark latency strip hooks clean
 
 $(INSTALLED): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,22 @@ $(LABCONFIG): $(INSTALLED)
 
 lab: $(INSTALLED) $(LABCONFIG)
 	$(BIN)/jupyter lab --notebook-dir=notebooks --ServerApp.ip=127.0.0.1 $(ROOT_FLAG)
+
+# The course in Chinese: Lab on notebooks/zh-CN (or ZH=zh-TW), with Lab's own interface in that
+# language (its settings kept apart from `make lab`'s, in .venv/share/lab-settings-zh-CN).
+ZH ?= zh-CN
+ZH_SETTINGS := $(VENV)/share/lab-settings-$(ZH)
+lab-zh: $(INSTALLED) $(LABCONFIG)
+	mkdir -p $(ZH_SETTINGS)/@jupyterlab/translation-extension
+	echo '{"locale": "$(subst -,_,$(ZH))"}' > $(ZH_SETTINGS)/@jupyterlab/translation-extension/plugin.jupyterlab-settings
+	JUPYTERLAB_SETTINGS_DIR=$(ZH_SETTINGS) $(BIN)/jupyter lab --notebook-dir=notebooks/$(ZH) --ServerApp.ip=127.0.0.1 $(ROOT_FLAG)
+
+# The translated notebooks from the English ones and translations/ (msgmerge, from GNU gettext, if
+# installed, keeps a changed paragraph's old translation as fuzzy).
+translations: $(INSTALLED)
+	$(BIN)/python translations/prose.py update zh_CN
+	$(BIN)/python translations/prose.py build zh_CN
+	$(BIN)/python translations/prose.py build zh_TW
 
 # Everything: library, course, docstrings, every notebook (nbval), the browser and the site.
 test: $(INSTALLED) $(LABCONFIG)

@@ -11,6 +11,9 @@ link is never cut in two, so it can be checked to come through unchanged).
 
     python translations/prose.py update zh_CN   # write/refresh translations/zh_CN/*/NN-….po
     python translations/prose.py build zh_CN    # write notebooks/zh-CN/ and demos/zh-CN/
+    python translations/prose.py build zh_TW    # the same from zh_CN through OpenCC (traditional.py)
+
+(``make translations`` does all three.) Only zh_CN has catalogs: zh_TW is made from them.
 
 ``update`` keeps every translation whose English is unchanged; with GNU gettext's
 ``msgmerge`` on the PATH, a changed paragraph keeps its old translation marked fuzzy.
@@ -25,6 +28,8 @@ from pathlib import Path
 
 import nbformat
 import polib
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # (traditional.py, beside this file)
 
 ROOT = Path(__file__).resolve().parents[1]
 HERE = Path(__file__).resolve().parent
@@ -66,6 +71,30 @@ def has_words(block):
     if _FENCE.match(block.strip()):
         return False
     return re.search(r"[A-Za-z]{2,}", _MATH.sub("", block)) is not None
+
+
+#: What a translation must carry through unchanged: formulas, numbers in digits, link targets, code.
+MUST_KEEP = {
+    "formula": _MATH,
+    "number": re.compile(r"(?<![\w.])[0-9]+(?:[.,][0-9]+)*"),
+    "link target": re.compile(r"\]\(([^)\s]*)"),
+    "code": re.compile(r"`[^`\n]+`"),
+}
+
+
+def changed_in_translation(english, translation):
+    """What a translation dropped or altered, as {kind: (in the English only, in the translation only)}."""
+    from collections import Counter
+
+    problems = {}
+    for kind, pattern in MUST_KEEP.items():
+        source_text, target_text = english, translation
+        if kind != "formula":  # (numbers and code inside a formula are the formula's)
+            source_text, target_text = _MATH.sub(" ", english), _MATH.sub(" ", translation)
+        ours, theirs = Counter(pattern.findall(source_text)), Counter(pattern.findall(target_text))
+        if ours != theirs:
+            problems[kind] = (sorted((ours - theirs).elements()), sorted((theirs - ours).elements()))
+    return problems
 
 
 def sources():
@@ -115,8 +144,16 @@ def update(language):
             po.save(str(path))
 
 
+#: Languages made from another's catalogs, and how.
+DERIVED = {"zh_TW": ("zh_CN", "traditional")}
+
+
 def translations(language, source):
     """{(cell id, English block): translation} of the current, non-fuzzy entries."""
+    if language in DERIVED:
+        base, module = DERIVED[language]
+        convert = __import__(module).to_traditional
+        return {key: convert(text) for key, text in translations(base, source).items()}
     po = polib.pofile(str(catalog_path(language, source)), wrapwidth=0)
     return {(entry.msgctxt, entry.msgid): entry.msgstr for entry in po
             if entry.msgstr and not entry.fuzzy and not entry.obsolete}
@@ -126,7 +163,6 @@ def translated(language, source):
     """The notebook with its prose translated (untranslated blocks stay English); code untouched."""
     notebook = nbformat.read(ROOT / source, as_version=4)
     table = translations(language, source)
-    notebook.metadata["language_info_translation"] = FOLDERS[language]
     for cell in notebook.cells:
         if cell.cell_type == "markdown":
             cell.source = "".join(table.get((cell.id, block), block) + separator
@@ -134,11 +170,22 @@ def translated(language, source):
     return notebook
 
 
+def target_path(language, source):
+    """Where a notebook's translation goes: beside its source, in the language's folder."""
+    return ROOT / source.parent / FOLDERS[language] / source.name
+
+
 def build(language):
+    """Write every translated notebook, and the figure style beside them (matplotlib reads it
+    from the notebook's folder)."""
     for source in sources():
-        target = ROOT / source.parent / FOLDERS[language] / source.name
+        target = target_path(language, source)
         target.parent.mkdir(parents=True, exist_ok=True)
         nbformat.write(translated(language, source), target)
+    for folder in SOURCES:
+        style = ROOT / folder / "matplotlibrc"
+        if style.exists():
+            shutil.copyfile(style, ROOT / folder / FOLDERS[language] / "matplotlibrc")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,95 @@
+"""The Chinese edition: catalogs in step with the English, translations that keep what must
+not change, and generated notebooks in step with both (translations/prose.py)."""
+
+import importlib.util
+import sys
+
+import nbformat
+import polib
+import pytest
+from servers import ROOT
+
+sys.path.insert(0, str(ROOT / "translations"))
+spec = importlib.util.spec_from_file_location("prose", ROOT / "translations" / "prose.py")
+prose = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(prose)
+traditional = sys.modules.get("traditional") or __import__("traditional")
+
+SOURCES = list(prose.sources())
+CATALOGUED = "zh_CN"  # zh_TW is made from it
+LANGUAGES = [CATALOGUED, *prose.DERIVED]
+
+
+def entries(source):
+    return [entry for entry in polib.pofile(str(prose.catalog_path(CATALOGUED, source)), wrapwidth=0)
+            if not entry.obsolete]
+
+
+@pytest.mark.parametrize("source", SOURCES, ids=str)
+def test_each_catalog_holds_exactly_its_notebooks_paragraphs(source):
+    """A paragraph added to, changed in or dropped from the English shows here until `make translations`."""
+    expected = {(entry.msgctxt, entry.msgid) for entry in prose.template(source)}
+    found = {(entry.msgctxt, entry.msgid) for entry in entries(source)}
+    assert found == expected, (
+        f"{source}'s catalog is out of step with it (run `make translations`):\n"
+        f"  not in the catalog: {sorted(expected - found)[:3]}\n  no longer in the English: {sorted(found - expected)[:3]}")
+
+
+@pytest.mark.parametrize("source", SOURCES, ids=str)
+def test_every_paragraph_has_a_current_translation(source):
+    missing = [entry.msgid[:60] for entry in entries(source) if not entry.msgstr or entry.fuzzy]
+    assert not missing, f"{source}: {len(missing)} paragraphs untranslated or fuzzy, e.g. {missing[:3]}"
+
+
+@pytest.mark.parametrize("source", SOURCES, ids=str)
+def test_translations_keep_formulas_numbers_link_targets_and_code(source):
+    problems = {entry.msgid[:60]: changed for entry in entries(source) if entry.msgstr
+                if (changed := prose.changed_in_translation(entry.msgid, entry.msgstr))}
+    assert not problems, f"{source}: (in the English only, in the translation only) {problems}"
+
+
+def test_changed_in_translation_sees_a_dropped_number_an_edited_formula_and_a_moved_link():
+    english = "See [chapter 2](02-hamiltons-algebra.ipynb): $q^*$ has 4 parts; `qe.slerp` turns."
+    assert prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^*$ 有 4 个分量；`qe.slerp` 转动。") == {}
+    assert set(prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^*$ 有四个分量；`qe.slerp`。")) == {"number"}
+    assert set(prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^{*}$ 有 4 个分量；`qe.slerp`。")) == {"formula"}
+    assert set(prose.changed_in_translation(english, "见[第 2 章](02-algebra.ipynb)：$q^*$ 有 4 个分量；`qe.slerp`。")) == {"link target"}
+    assert set(prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^*$ 有 4 个分量；qe.slerp。")) == {"code"}
+
+
+def test_blocks_put_back_together_are_the_cell_and_keep_formulas_and_code_whole():
+    for source in SOURCES:
+        for cell in nbformat.read(ROOT / source, as_version=4).cells:
+            if cell.cell_type == "markdown":
+                assert "".join(block + separator for block, separator in prose.blocks(cell.source)) == cell.source
+    cut = prose.blocks("Intro.\n\n$$\na\n\nb\n$$\n\n```python\nx = 1\n\ny = 2\n```\n\nEnd.")
+    assert [block for block, _ in cut] == ["Intro.", "$$\na\n\nb\n$$", "```python\nx = 1\n\ny = 2\n```", "End."]
+
+
+def _content(notebook):
+    return [(cell.cell_type, cell.get("id"), cell.source) for cell in notebook.cells], notebook.metadata
+
+
+@pytest.mark.parametrize("language", LANGUAGES)
+def test_generated_notebooks_are_current_with_their_source_and_catalog(language):
+    stale = [str(source) for source in SOURCES
+             if not prose.target_path(language, source).exists()
+             or _content(nbformat.read(prose.target_path(language, source), as_version=4))
+             != _content(prose.translated(language, source))]
+    assert not stale, f"out of date in {prose.FOLDERS[language]} (run `make translations`): {stale}"
+
+
+@pytest.mark.parametrize("language", LANGUAGES)
+def test_a_translated_notebooks_code_cells_are_its_sources_byte_for_byte(language):
+    for source in SOURCES:
+        english = nbformat.read(ROOT / source, as_version=4).cells
+        translated = nbformat.read(prose.target_path(language, source), as_version=4).cells
+        assert [(c.cell_type, c.id) for c in translated] == [(c.cell_type, c.id) for c in english], source
+        assert [c.source for c in translated if c.cell_type == "code"] == \
+            [c.source for c in english if c.cell_type == "code"], source
+
+
+def test_taiwan_text_uses_the_tutorials_terms_where_opencc_chooses_others():
+    assert traditional.to_traditional("四元数的标量部分，向量的点积，归一化，万向节死锁") == "四元數的純量部分，向量的內積，正規化，萬向鎖"
+    # a one-character term is left to OpenCC: 模 (the norm) stays inside 模型 and 模拟
+    assert traditional.to_traditional("模型与模拟") == "模型與模擬"
