@@ -52,6 +52,8 @@ def test_changed_in_translation_sees_a_dropped_number_an_edited_formula_and_a_mo
     english = "See [chapter 2](02-hamiltons-algebra.ipynb): $q^*$ has 4 parts; `qe.slerp` turns."
     assert prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^*$ 有 4 个分量；`qe.slerp` 转动。") == {}
     assert set(prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^*$ 有四个分量；`qe.slerp`。")) == {"number"}
+    assert set(prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^*$ 有 5 个分量；`qe.slerp`。")) == {"number"}
+    assert prose.changed_in_translation("In October 1843.", "1843 年 10 月。") == {}  # a number added, none lost
     assert set(prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^{*}$ 有 4 个分量；`qe.slerp`。")) == {"formula"}
     assert set(prose.changed_in_translation(english, "见[第 2 章](02-algebra.ipynb)：$q^*$ 有 4 个分量；`qe.slerp`。")) == {"link target"}
     assert set(prose.changed_in_translation(english, "见[第 2 章](02-hamiltons-algebra.ipynb)：$q^*$ 有 4 个分量；qe.slerp。")) == {"code"}

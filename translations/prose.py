@@ -83,7 +83,11 @@ MUST_KEEP = {
 
 
 def changed_in_translation(english, translation):
-    """What a translation dropped or altered, as {kind: (in the English only, in the translation only)}."""
+    """What a translation dropped or altered, as {kind: (in the English only, in the translation only)}.
+
+    Formulas, link targets and code come through exactly, as many times as in the English;
+    a number may be added where the language writes one (a month), never dropped or changed.
+    """
     from collections import Counter
 
     problems = {}
@@ -92,8 +96,11 @@ def changed_in_translation(english, translation):
         if kind != "formula":  # (numbers and code inside a formula are the formula's)
             source_text, target_text = _MATH.sub(" ", english), _MATH.sub(" ", translation)
         ours, theirs = Counter(pattern.findall(source_text)), Counter(pattern.findall(target_text))
-        if ours != theirs:
-            problems[kind] = (sorted((ours - theirs).elements()), sorted((theirs - ours).elements()))
+        dropped, added = ours - theirs, theirs - ours
+        if kind == "number":  # a number may be added (1843 年 10 月 for "October 1843"), not lost or changed
+            added = Counter()
+        if dropped or added:
+            problems[kind] = (sorted(dropped.elements()), sorted(added.elements()))
     return problems
 
 
