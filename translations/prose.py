@@ -76,7 +76,7 @@ def has_words(block):
 #: What a translation must carry through unchanged: formulas, numbers in digits, link targets, code.
 MUST_KEEP = {
     "formula": _MATH,
-    "number": re.compile(r"(?<![\w.])[0-9]+(?:[.,][0-9]+)*"),
+    "number": re.compile(r"(?<![A-Za-z0-9_.])[0-9]+(?:[.,][0-9]+)*"),  # (after a Chinese character too)
     "link target": re.compile(r"\]\(([^)\s]*)"),
     "code": re.compile(r"`[^`\n]+`"),
 }
