@@ -30,9 +30,16 @@ ROOT = Path(__file__).resolve().parent.parent
 BOOK = ROOT / "docs" / "book"
 CACHE = ROOT / ".site-cache"
 #: The languages of the book: its folder under OUTPUT, and its name in the switch on every page.
-LANGUAGES = {"en": "English"}
-#: Where each language's chapters are.
-CHAPTERS = {"en": ROOT / "notebooks"}
+LANGUAGES = {"en": "English", "zh-CN": "简体中文", "zh-TW": "繁體中文"}
+#: Where each language's chapters are (translations/prose.py writes the translated ones).
+CHAPTERS = {"en": ROOT / "notebooks", "zh-CN": ROOT / "notebooks" / "zh-CN", "zh-TW": ROOT / "notebooks" / "zh-TW"}
+#: Each language's name for gettext and Sphinx.
+GETTEXT = {"zh-CN": "zh_CN", "zh-TW": "zh_TW"}
+#: The book's own short strings, translated through translations/<language>/docs/book/strings.po.
+BOOK_WORDS = ("The course", "Teaching with it", "Search the course…", "chapter",
+              "quatedu: quaternions and 3D rotation", "Run it live:",
+              "in a clone of the course, then open", "or", "download this chapter's notebook",
+              "(without outputs) and open it in a JupyterLab of your own.")
 
 
 def _widget_front_ends():
@@ -103,44 +110,96 @@ def title_of(notebook):
     return first.lstrip("# ").strip()
 
 
-def chapter_table(notebooks):
+def words(language):
+    """The book's own strings in ``language``: {English: translation}."""
+    if language not in GETTEXT:
+        return {word: word for word in BOOK_WORDS}
+    return prose().words(GETTEXT[language], BOOK_WORDS, "docs/book/strings")
+
+
+def prose():
+    """translations/prose.py, which translates the book's pages and strings."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("prose", ROOT / "translations" / "prose.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def chapter_table(notebooks, say):
     rows = [f"| {n.name[:2].lstrip('0') or '0'} | [{title_of(n).split('. ', 1)[-1]}]({n.name}) |" for n in notebooks]
-    return "\n".join(["| | chapter |", "|---|---|", *rows])
+    return "\n".join([f"| | {say['chapter']} |", "|---|---|", *rows])
 
 
-def run_live_cell(notebook):
+def run_live_cell(notebook, say, folder="notebooks"):
     """The line each chapter's page starts with: how to run it live, and its notebook to download."""
+    lab = "make lab" if folder == "notebooks" else f"make lab-zh ZH={Path(folder).name}"
+    download = say["download this chapter's notebook"]
     text = (
         "```{container} quatedu-run-live\n"
-        f"**Run it live:** `make lab` in a clone of the course, then open `notebooks/{notebook.name}`; "
-        f"or {{download}}`download this chapter's notebook <downloads/{notebook.name}>` (without outputs) "
-        "and open it in a JupyterLab of your own.\n"
+        f"**{say['Run it live:']}** `{lab}` {say['in a clone of the course, then open']} `{folder}/{notebook.name}`; "
+        f"{say['or']} {{download}}`{download} <downloads/{notebook.name}>` "
+        f"{say['(without outputs) and open it in a JupyterLab of your own.']}\n"
         "```"
     )
     return {"cell_type": "markdown", "id": "quatedu-run-live", "metadata": {}, "source": text}
 
 
-def stage(language, target, static):
-    """The book's sources for ``language`` in ``target``: docs/book, the chapters, the front ends."""
+def stage(language, target, static, executed=None):
+    """The book's sources for ``language`` in ``target``: docs/book, the chapters, the front ends.
+
+    With ``executed`` (the English book's executed chapters, by name), a translated chapter takes
+    its outputs from there instead of running again: its code cells are the English ones byte for
+    byte (tests/test_translations.py), and the course's own strings are not translated yet, so
+    its kernel would print and draw exactly what the English one did.
+    """
     if target.exists():
         shutil.rmtree(target)
     shutil.copytree(BOOK, target)
     shutil.copytree(static, target / "vendor")
+    say = words(language)
+    if language in GETTEXT:
+        for page in prose().MARKDOWN:
+            if page.startswith("docs/book/"):
+                (target / Path(page).relative_to("docs/book")).write_text(
+                    prose().translated(GETTEXT[language], Path(page)), encoding="utf-8")
     notebooks = sorted(CHAPTERS[language].glob("*.ipynb"))
     (target / "downloads").mkdir()
     for notebook in notebooks:
         shutil.copy(notebook, target / "downloads" / notebook.name)  # as committed: stripped
         chapter = json.loads(notebook.read_text())
-        chapter["cells"].insert(1, run_live_cell(notebook))
+        if executed is not None:
+            _take_outputs(chapter, executed[notebook.name])
+        chapter["cells"].insert(1, run_live_cell(notebook, say, str(CHAPTERS[language].relative_to(ROOT))))
         (target / notebook.name).write_text(json.dumps(chapter, indent=1, ensure_ascii=False) + "\n")
     shutil.copy(CHAPTERS[language] / "matplotlibrc", target / "matplotlibrc")  # the chapters' figure style
     intro = target / "intro.md"
-    intro.write_text("\n".join(chapter_table(notebooks) if line.startswith(CHAPTER_TABLE_MARK) else line
+    intro.write_text("\n".join(chapter_table(notebooks, say) if line.startswith(CHAPTER_TABLE_MARK) else line
                                for line in intro.read_text().splitlines()) + "\n")
+    toc = yaml.safe_load((target / "_toc.yml").read_text())
+    for part in toc["parts"]:
+        part["caption"] = say[part["caption"]]
+    (target / "_toc.yml").write_text(yaml.safe_dump(toc, allow_unicode=True, sort_keys=False))
     config = yaml.safe_load((target / "_config.yml").read_text())
-    config["sphinx"]["config"]["language"] = language
+    config["title"] = say[config["title"]]
+    config["sphinx"]["config"]["language"] = GETTEXT.get(language, language)
+    config["sphinx"]["config"]["html_theme_options"]["search_bar_text"] = say["Search the course…"]
     config["sphinx"]["config"]["html_context"] = {"quatedu_languages": list(LANGUAGES.items()), "quatedu_language": language}
+    if executed is not None:
+        config["execute"]["execute_notebooks"] = "off"  # (the outputs are in the chapters already)
     (target / "_config.yml").write_text(yaml.safe_dump(config, allow_unicode=True, sort_keys=False))
+
+
+def _take_outputs(chapter, executed):
+    """Give a translated chapter's code cells the outputs of the same cells, by id, in the English run."""
+    outputs = {cell["id"]: cell for cell in executed["cells"] if cell["cell_type"] == "code"}
+    for cell in chapter["cells"]:
+        if cell["cell_type"] == "code":
+            ran = outputs[cell["id"]]
+            assert ran["source"] == cell["source"], f"{cell['id']}: not the English code"
+            cell["outputs"], cell["execution_count"] = ran["outputs"], ran["execution_count"]
+    chapter["metadata"]["widgets"] = executed["metadata"].get("widgets", chapter["metadata"].get("widgets"))
 
 
 def build_book(source):
@@ -192,10 +251,13 @@ def build(output=ROOT / "site"):
     static.mkdir(parents=True, exist_ok=True)
     fetch_assets(static)
     pages = []
-    for language in LANGUAGES:
+    executed = None
+    for language in LANGUAGES:  # English first: the translations take its outputs
         source = CACHE / "book" / language
-        stage(language, source, static)
+        stage(language, source, static, executed)
         html = build_book(source)
+        if executed is None:
+            executed = {path.name: json.loads(path.read_text()) for path in (source / "_build" / "jupyter_execute").glob("*.ipynb")}
         localise_font_awesome(html)
         target = output / language
         if target.exists():

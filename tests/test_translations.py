@@ -25,6 +25,13 @@ def entries(source):
             if not entry.obsolete]
 
 
+@pytest.mark.parametrize("name", prose.STRING_LISTS)
+def test_each_string_list_has_a_current_translation(name):
+    catalog = polib.pofile(str(prose.HERE / CATALOGUED / f"{name}.po"), wrapwidth=0)
+    current = {entry.msgid for entry in catalog if entry.msgstr and not entry.fuzzy and not entry.obsolete}
+    assert current == set(prose.string_list(name)), f"{name}: run `make translations` and translate the new strings"
+
+
 @pytest.mark.parametrize("source", SOURCES, ids=str)
 def test_each_catalog_holds_exactly_its_notebooks_paragraphs(source):
     """A paragraph added to, changed in or dropped from the English shows here until `make translations`."""
@@ -61,9 +68,8 @@ def test_changed_in_translation_sees_a_dropped_number_an_edited_formula_and_a_mo
 
 def test_blocks_put_back_together_are_the_cell_and_keep_formulas_and_code_whole():
     for source in SOURCES:
-        for cell in nbformat.read(ROOT / source, as_version=4).cells:
-            if cell.cell_type == "markdown":
-                assert "".join(block + separator for block, separator in prose.blocks(cell.source)) == cell.source
+        for _, text in prose.cells(source):
+            assert "".join(block + separator for block, separator in prose.blocks(text)) == text
     cut = prose.blocks("Intro.\n\n$$\na\n\nb\n$$\n\n```python\nx = 1\n\ny = 2\n```\n\nEnd.")
     assert [block for block, _ in cut] == ["Intro.", "$$\na\n\nb\n$$", "```python\nx = 1\n\ny = 2\n```", "End."]
 
@@ -72,18 +78,34 @@ def _content(notebook):
     return [(cell.cell_type, cell.get("id"), cell.source) for cell in notebook.cells], notebook.metadata
 
 
+NOTEBOOKS = [source for source in SOURCES if source.suffix == ".ipynb"]
+COMMITTED_PAGES = [source for source in SOURCES if str(source) in prose.COMMITTED_MARKDOWN]
+
+
+def _current(language, source):
+    target = prose.target_path(language, source)
+    if not target.exists():
+        return False
+    if source.suffix == ".md":
+        return target.read_text(encoding="utf-8") == prose.translated(language, source)
+    return _content(nbformat.read(target, as_version=4)) == _content(prose.translated(language, source))
+
+
 @pytest.mark.parametrize("language", LANGUAGES)
-def test_generated_notebooks_are_current_with_their_source_and_catalog(language):
-    stale = [str(source) for source in SOURCES
-             if not prose.target_path(language, source).exists()
-             or _content(nbformat.read(prose.target_path(language, source), as_version=4))
-             != _content(prose.translated(language, source))]
+def test_generated_notebooks_and_readme_are_current_with_their_source_and_catalog(language):
+    stale = [str(source) for source in [*NOTEBOOKS, *COMMITTED_PAGES] if not _current(language, source)]
     assert not stale, f"out of date in {prose.FOLDERS[language]} (run `make translations`): {stale}"
+
+
+def test_the_readme_links_its_translations_at_the_top():
+    top = (ROOT / "README.md").read_text(encoding="utf-8").split("\n\n")[1]
+    for language in LANGUAGES:
+        assert f"README.{prose.FOLDERS[language]}.md" in top, language
 
 
 @pytest.mark.parametrize("language", LANGUAGES)
 def test_a_translated_notebooks_code_cells_are_its_sources_byte_for_byte(language):
-    for source in SOURCES:
+    for source in NOTEBOOKS:
         english = nbformat.read(ROOT / source, as_version=4).cells
         translated = nbformat.read(prose.target_path(language, source), as_version=4).cells
         assert [(c.cell_type, c.id) for c in translated] == [(c.cell_type, c.id) for c in english], source

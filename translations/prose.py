@@ -33,8 +33,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # (traditional.py, bes
 
 ROOT = Path(__file__).resolve().parents[1]
 HERE = Path(__file__).resolve().parent
-#: What is translated: the chapters and the presenter pages.
+#: What is translated: the chapters and the presenter pages (every notebook of these folders) ...
 SOURCES = ("notebooks", "demos")
+#: ... the README, and the book's own pages (translated when the site is staged, not committed).
+MARKDOWN = ("README.md", "docs/book/intro.md", "docs/book/teaching/index.md")
+#: Markdown files whose translation is committed beside them (README.zh-CN.md).
+COMMITTED_MARKDOWN = ("README.md",)
 #: A language's folder name in the course (BCP 47, as Jupyter and the site spell it), by gettext's.
 FOLDERS = {"zh_CN": "zh-CN", "zh_TW": "zh-TW"}
 
@@ -67,10 +71,10 @@ def blocks(markdown):
 
 
 def has_words(block):
-    """Whether a block says anything to translate (not a bare formula, rule or code fence)."""
+    """Whether a block says anything to translate (not a bare formula, rule, code fence or HTML comment)."""
     if _FENCE.match(block.strip()):
         return False
-    return re.search(r"[A-Za-z]{2,}", _MATH.sub("", block)) is not None
+    return re.search(r"[A-Za-z]{2,}", _MATH.sub("", re.sub(r"<!--.*?-->", "", block, flags=re.S))) is not None
 
 
 #: What a translation must carry through unchanged: formulas, numbers in digits, link targets, code.
@@ -105,36 +109,79 @@ def changed_in_translation(english, translation):
 
 
 def sources():
-    """Every English notebook the course translates, as paths relative to the repository."""
+    """Every English notebook and page the course translates, as paths relative to the repository."""
     for folder in SOURCES:
         yield from (path.relative_to(ROOT) for path in sorted((ROOT / folder).glob("*.ipynb")))
+    yield from map(Path, MARKDOWN)
+
+
+def cells(source):
+    """A source's markdown as (context, text) pairs: a notebook's markdown cells by id, a page whole."""
+    if source.suffix == ".md":
+        return [(source.stem, (ROOT / source).read_text(encoding="utf-8"))]
+    notebook = nbformat.read(ROOT / source, as_version=4)
+    return [(cell.id, cell.source) for cell in notebook.cells if cell.cell_type == "markdown"]
 
 
 def catalog_path(language, source):
     return HERE / language / source.parent / (source.stem + ".po")
 
 
+#: Lists of short strings with catalogs of their own: {catalog: (the file that holds the list, its name)}.
+STRING_LISTS = {"docs/book/strings": ("docs/build_site.py", "BOOK_WORDS")}
+
+
+def string_list(name):
+    """The strings of a STRING_LISTS entry, read from its file without running it."""
+    import ast
+
+    path, variable = STRING_LISTS[name]
+    for node in ast.parse((ROOT / path).read_text(encoding="utf-8")).body:
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == variable for t in node.targets):
+            return list(ast.literal_eval(node.value))
+    raise LookupError(f"{variable} not found in {path}")
+
+
+def string_template(name):
+    pot = polib.POFile(wrapwidth=0)
+    pot.metadata = {"Content-Type": "text/plain; charset=UTF-8", "Content-Transfer-Encoding": "8bit"}
+    for text in string_list(name):
+        pot.append(polib.POEntry(msgid=text, msgstr="", occurrences=[(STRING_LISTS[name][0], STRING_LISTS[name][1])]))
+    return pot
+
+
+def words(language, strings, name):
+    """A list of short strings (a book's captions, say) in ``language``, from the catalog
+    translations/<language>/<name>.po, which ``update`` keeps in step with ``strings``."""
+    if language in DERIVED:
+        base, module = DERIVED[language]
+        convert = __import__(module).to_traditional
+        return {english: convert(text) for english, text in words(base, strings, name).items()}
+    path = HERE / language / f"{name}.po"
+    found = {} if not path.exists() else {entry.msgid: entry.msgstr for entry in polib.pofile(str(path))
+                                          if entry.msgstr and not entry.fuzzy and not entry.obsolete}
+    return {english: found.get(english, english) for english in strings}
+
+
 def template(source):
-    """The PO template of one notebook: every block with words, its cell's id as context."""
-    notebook = nbformat.read(ROOT / source, as_version=4)
+    """The PO template of one source: every block with words, its cell's id (a page's name) as context."""
     pot = polib.POFile(wrapwidth=0)
     pot.metadata = {"Content-Type": "text/plain; charset=UTF-8", "Content-Transfer-Encoding": "8bit"}
     seen = set()
-    for cell in notebook.cells:
-        if cell.cell_type != "markdown":
-            continue
-        for block, _ in blocks(cell.source):
-            if has_words(block) and (cell.id, block) not in seen:
-                seen.add((cell.id, block))
-                pot.append(polib.POEntry(msgctxt=cell.id, msgid=block, msgstr="",
-                                         occurrences=[(str(source), cell.id)]))
+    for context, text in cells(source):
+        for block, _ in blocks(text):
+            if has_words(block) and (context, block) not in seen:
+                seen.add((context, block))
+                pot.append(polib.POEntry(msgctxt=context, msgid=block, msgstr="",
+                                         occurrences=[(str(source), context)]))
     return pot
 
 
 def update(language):
     """Write or refresh each notebook's catalog from its English (msgmerge's fuzzy matching if present)."""
-    for source in sources():
-        pot, path = template(source), catalog_path(language, source)
+    catalogs = [(template(source), catalog_path(language, source)) for source in sources()]
+    catalogs += [(string_template(name), HERE / language / f"{name}.po") for name in STRING_LISTS]
+    for pot, path in catalogs:
         path.parent.mkdir(parents=True, exist_ok=True)
         if not path.exists():
             pot.metadata["Language"] = language
@@ -166,19 +213,29 @@ def translations(language, source):
             if entry.msgstr and not entry.fuzzy and not entry.obsolete}
 
 
+def _translate(text, context, table):
+    return "".join(table.get((context, block), block) + separator for block, separator in blocks(text))
+
+
 def translated(language, source):
-    """The notebook with its prose translated (untranslated blocks stay English); code untouched."""
-    notebook = nbformat.read(ROOT / source, as_version=4)
+    """The notebook with its prose translated (untranslated blocks stay English), code untouched;
+    for a markdown page, its translated text."""
     table = translations(language, source)
+    if source.suffix == ".md":
+        return _translate((ROOT / source).read_text(encoding="utf-8"), source.stem, table)
+    notebook = nbformat.read(ROOT / source, as_version=4)
     for cell in notebook.cells:
         if cell.cell_type == "markdown":
-            cell.source = "".join(table.get((cell.id, block), block) + separator
-                                  for block, separator in blocks(cell.source))
+            cell.source = _translate(cell.source, cell.id, table)
     return notebook
 
 
 def target_path(language, source):
-    """Where a notebook's translation goes: beside its source, in the language's folder."""
+    """Where a translation is committed: a notebook beside its source, in the language's folder;
+    README.md as README.zh-CN.md. (None for the book's pages, translated as the site is staged.)"""
+    if source.suffix == ".md":
+        name = f"{source.stem}.{FOLDERS[language]}.md"
+        return ROOT / source.parent / name if str(source) in COMMITTED_MARKDOWN else None
     return ROOT / source.parent / FOLDERS[language] / source.name
 
 
@@ -187,8 +244,13 @@ def build(language):
     from the notebook's folder)."""
     for source in sources():
         target = target_path(language, source)
+        if target is None:
+            continue
         target.parent.mkdir(parents=True, exist_ok=True)
-        nbformat.write(translated(language, source), target)
+        if source.suffix == ".md":
+            target.write_text(translated(language, source), encoding="utf-8")
+        else:
+            nbformat.write(translated(language, source), target)
     for folder in SOURCES:
         style = ROOT / folder / "matplotlibrc"
         if style.exists():
