@@ -117,3 +117,11 @@ def test_taiwan_text_uses_the_tutorials_terms_where_opencc_chooses_others():
     assert traditional.to_traditional("四元数的标量部分，向量的点积，归一化，万向节死锁") == "四元數的純量部分，向量的內積，正規化，萬向鎖"
     # a one-character term is left to OpenCC: 模 (the norm) stays inside 模型 and 模拟
     assert traditional.to_traditional("模型与模拟") == "模型與模擬"
+
+
+def test_taiwan_text_trades_row_and_column_and_fixes_opencc_misreadings():
+    # Taiwan reads 列 as a row and 行 as a column: the two terms trade places in one pass, and
+    # 平行向量 (parallel vectors) keeps its 行向量
+    assert traditional.to_traditional("作用于列向量，而不是行向量；平行向量") == "作用於行向量，而不是列向量；平行向量"
+    # where OpenCC's phrase table changes the meaning: half angle, mirror image, derive, local turn
+    assert traditional.to_traditional("半角，镜像，推导出，局部转动") == "半角，鏡像，推導出，局部轉動"

@@ -6,9 +6,14 @@ own words: 純量 for scalar, not 標量; 內積, 正規化, 萬向鎖), the glo
 wins: each glossary term of two or more characters that OpenCC renders otherwise is put
 right after the conversion. (A one-character term, such as 模 for the norm, is left to
 OpenCC: replacing one character would also change the words it is part of.)
+
+The terms are put right in one pass, longest first, and a term OpenCC already renders as the
+course does is kept whole: so two terms can trade places (Taiwan reads 列 as a row and 行 as a
+column, the reverse of the mainland, so 列向量 and 行向量 swap), and 平行向量 keeps its 行向量.
 """
 
 import csv
+import re
 from functools import cache
 from pathlib import Path
 
@@ -32,9 +37,15 @@ def overrides():
             for cn, tw in zip(simplified, traditional):
                 cn, tw = _plain(cn), _plain(tw)
                 converted = _converter().convert(cn)
-                if len(cn) >= 2 and converted != tw:
-                    pairs[converted] = tw
+                if len(cn) >= 2 and (converted != tw or converted not in pairs):
+                    pairs[converted] = tw  # (itself when OpenCC agrees: kept whole, see to_traditional)
     return sorted(pairs.items(), key=lambda pair: -len(pair[0]))
+
+
+@cache
+def _terms():
+    """Every override as one alternation, longest first: at each place the longest term wins."""
+    return re.compile("|".join(re.escape(opencc_word) for opencc_word, _ in overrides()))
 
 
 def _plain(term):
@@ -45,6 +56,6 @@ def _plain(term):
 def to_traditional(text):
     """zh-CN text in zh-TW: OpenCC's s2twp, then the glossary's terms."""
     converted = _converter().convert(text)
-    for opencc_word, course_word in overrides():
-        converted = converted.replace(opencc_word, course_word)
-    return converted
+    course_words = dict(overrides())
+    # one pass, so that no replacement is replaced again (列向量 → 行向量 must not come back)
+    return _terms().sub(lambda match: course_words[match.group(0)], converted)
