@@ -14,9 +14,13 @@ EXTERNAL_ASSET = re.compile(r'<(?:script|link)[^>]+(?:src|href)="(https?:)?//', 
 CDN = re.compile(r"cdn\.jsdelivr|unpkg\.com|cdnjs\.|bootstrapcdn|googleapis|mathjax\.org|cdn\.plot\.ly|binder", re.IGNORECASE)
 
 
+LANGUAGES = ("en", "zh-CN", "zh-TW")
+
+
 def pages(built_site):
-    """The book's pages: not the theme's HTML fragments in _static, nor anything Sphinx copies."""
-    found = (p for p in (built_site / "en").rglob("*.html") if not p.relative_to(built_site / "en").parts[0].startswith("_"))
+    """The books' pages, every language's: not the theme's HTML fragments in _static, nor anything Sphinx copies."""
+    found = (p for language in LANGUAGES for p in (built_site / language).rglob("*.html")
+             if not p.relative_to(built_site / language).parts[0].startswith("_"))
     return sorted(p for p in found if 'http-equiv="Refresh"' not in p.read_text()[:2000])  # not index.html, a redirect
 
 
@@ -106,9 +110,10 @@ def test_widget_pages_load_the_bundled_renderer(built_site):
 
 def test_every_page_has_a_language_switch_to_the_same_page(built_site):
     languages = sorted(folder.name for folder in built_site.iterdir() if (folder / "intro.html").exists())
-    assert languages == ["en"]
+    assert languages == sorted(LANGUAGES)
     for page in pages(built_site):
-        name = page.relative_to(built_site / "en")
+        language = page.relative_to(built_site).parts[0]
+        name = page.relative_to(built_site / language)
         switch = re.search(r'<nav class="quatedu-languages".*?</nav>', page.read_text(), re.DOTALL)
         assert switch, f"{name} has no language switch"
         links = dict(re.findall(r'href="([^"]+)" hreflang="([^"]+)"', switch.group(0)))
@@ -125,6 +130,35 @@ def test_each_chapter_says_how_to_run_it_live_and_offers_its_stripped_notebook(b
         assert link, f"{chapter} has no download link for its notebook"
         downloaded = json.loads((built_site / "en" / link.group(1)).read_text())
         assert downloaded == json.loads((ROOT / "notebooks" / f"{chapter}.ipynb").read_text()), "the download is the committed notebook"
+
+
+TRANSLATED = {"zh-CN": ("课程", "下载本章的笔记本", "万向节死锁"), "zh-TW": ("課程", "下載本章的筆記本", "萬向鎖")}
+
+
+def test_each_translated_book_has_every_chapter_in_its_language_with_the_english_figures(built_site):
+    for language, (caption, download, gimbal_lock) in TRANSLATED.items():
+        landing = (built_site / language / "intro.html").read_text()
+        assert caption in landing, f"{language}'s sidebar caption is not translated"
+        for chapter in CHAPTERS:
+            page = (built_site / language / f"{chapter}.html").read_text()
+            english = (built_site / "en" / f"{chapter}.html").read_text()
+            assert f'href="{chapter}.html"' in landing, (language, chapter)
+            assert download in text_of(page), (language, chapter)
+            assert f"make lab-zh ZH={language} in" in text_of(page) or f"make lab-zh ZH={language}" in text_of(page), (language, chapter)
+            # the same outputs as the English run (the code is the same): as many figures, none missing
+            assert page.count("<img") == english.count("<img") and page.count("<img") > 0, (language, chapter)
+        page = (built_site / language / "06-gimbal-lock.html").read_text()
+        assert gimbal_lock in text_of(page), f"{language}'s chapter 6 does not say {gimbal_lock}"
+
+
+def test_the_chinese_search_finds_a_chapter_by_a_chinese_word(built_site):
+    index = (built_site / "zh-CN" / "searchindex.js").read_text()
+    documents = json.loads(index[index.index("(") + 1 : index.rindex(")")])
+    found = set()
+    for where in ("terms", "titleterms"):
+        hits = documents[where].get("死锁", [])
+        found |= set(hits if isinstance(hits, list) else [hits])
+    assert documents["docnames"].index("06-gimbal-lock") in found, "searching 死锁 does not find chapter 6"
 
 
 def satisfies_caret(version, caret_range):
