@@ -38,7 +38,7 @@ GETTEXT = {"zh-CN": "zh_CN", "zh-TW": "zh_TW"}
 #: The book's own short strings, translated through translations/<language>/docs/book/strings.po.
 BOOK_WORDS = ("The course", "Teaching with it", "Search the course…", "chapter",
               "quatedu: quaternions and 3D rotation", "Run it live:",
-              "in a clone of the course, then open", "or", "download this chapter's notebook",
+              "in a clone of the course, then open", "; or", "download this chapter's notebook",
               "(without outputs) and open it in a JupyterLab of your own.")
 
 
@@ -138,8 +138,8 @@ def run_live_cell(notebook, say, folder="notebooks"):
     download = say["download this chapter's notebook"]
     text = (
         "```{container} quatedu-run-live\n"
-        f"**{say['Run it live:']}** `{lab}` {say['in a clone of the course, then open']} `{folder}/{notebook.name}`; "
-        f"{say['or']} {{download}}`{download} <downloads/{notebook.name}>` "
+        f"**{say['Run it live:']}** `{lab}` {say['in a clone of the course, then open']} `{folder}/{notebook.name}`{say['; or']} "
+        f"{{download}}`{download} <downloads/{notebook.name}>` "
         f"{say['(without outputs) and open it in a JupyterLab of your own.']}\n"
         "```"
     )

@@ -145,8 +145,10 @@ def test_each_translated_book_has_every_chapter_in_its_language_with_the_english
             assert f'href="{chapter}.html"' in landing, (language, chapter)
             assert download in text_of(page), (language, chapter)
             assert f"make lab-zh ZH={language} in" in text_of(page) or f"make lab-zh ZH={language}" in text_of(page), (language, chapter)
-            # the same outputs as the English run (the code is the same): as many figures, none missing
-            assert page.count("<img") == english.count("<img") and page.count("<img") > 0, (language, chapter)
+            # the English run's outputs (the code is the same): as many outputs and figures, none missing
+            for mark in ('class="cell_output', "<img", "application/vnd.jupyter.widget-view+json"):
+                assert page.count(mark) == english.count(mark), (language, chapter, mark)
+        assert sum((built_site / language / f"{c}.html").read_text().count("<img") for c in CHAPTERS) >= 20, language  # (24 on 2026-12-22)
         page = (built_site / language / "06-gimbal-lock.html").read_text()
         assert gimbal_lock in text_of(page), f"{language}'s chapter 6 does not say {gimbal_lock}"
 
