@@ -125,3 +125,8 @@ def test_taiwan_text_trades_row_and_column_and_fixes_opencc_misreadings():
     assert traditional.to_traditional("作用于列向量，而不是行向量；平行向量") == "作用於行向量，而不是列向量；平行向量"
     # where OpenCC's phrase table changes the meaning: half angle, mirror image, derive, local turn
     assert traditional.to_traditional("半角，镜像，推导出，局部转动") == "半角，鏡像，推導出，局部轉動"
+
+
+def test_a_line_break_inside_a_chinese_paragraph_is_taken_out_and_structure_is_kept():
+    text = "先预测。\n你的三个欧拉角\n- 列表项\n| 表 |\n`code` 之后\n下一行"
+    assert prose._soft_breaks_joined(text) == "先预测。你的三个欧拉角\n- 列表项\n| 表 |\n`code` 之后下一行"

@@ -209,8 +209,19 @@ def translations(language, source):
         convert = __import__(module).to_traditional
         return {key: convert(text) for key, text in translations(base, source).items()}
     po = polib.pofile(str(catalog_path(language, source)), wrapwidth=0)
-    return {(entry.msgctxt, entry.msgid): entry.msgstr for entry in po
+    return {(entry.msgctxt, entry.msgid): _soft_breaks_joined(entry.msgstr) for entry in po
             if entry.msgstr and not entry.fuzzy and not entry.obsolete}
+
+
+_CJK = "\u3000-\u303f\u3400-\u9fff\uff00-\uffef"
+_SOFT_BREAK = re.compile(f"(?<=[{_CJK}])\n(?=[{_CJK}])")
+
+
+def _soft_breaks_joined(text):
+    """A line break between two Chinese characters taken out: Markdown turns a line break inside a
+    paragraph into a space, which English needs between words and Chinese does not have (“。 你”).
+    A break before a list item, a heading or Latin text stays."""
+    return _SOFT_BREAK.sub("", text)
 
 
 def _translate(text, context, table):
