@@ -2,9 +2,11 @@
 
 For each demo of every chapter's course module (its ``DEMOS``), redraw its persistent
 figure with each of its sample arguments (defaults and extremes) several times, as the
-live demo's render thread does: the drawing function into the existing axes, then Agg's
-two-layer render and the PNG the demo's image receives. (Sample calls jump between
-extremes, which renews the still layer more often than a drag does.) Prints the median and 95th percentile of
+live demo's render thread does: with a picture, ``show`` and only the moving artists drawn
+over the still pixels (the picture drawn again, whole, when a control that is not moving
+changed); without one, the drawing function and a whole draw. Then the PNG the demo's image
+receives. (Sample calls jump between extremes, which draws the picture again more often than
+a drag does.) Prints the median and 95th percentile of
 the drawing and render, and the median with the PNG. Target: the median with the PNG
 under 100 ms, which leaves the browser its share of benchmarks/latency.py's 100 ms.
 A benchmark, not a test.
@@ -37,15 +39,14 @@ def time_demo(demo, repeats):
     """Seconds per redraw: (draw into the figure and render it), and (that and the PNG).
 
     As the live demo's render thread does it: into its widget's figure (through the demo's
-    picture, when it has one), rendered in layers (still parts kept, what moved drawn again).
+    picture, when it has one: only what moved is drawn again).
     """
     widget = demo.widget()  # (which draws its first image at once)
     drawn, encoded = [], []
     for _ in range(repeats):
         for values in demo.sample_calls():
             start = time.perf_counter()
-            widget.draw_into_figure(values)
-            widget.layers.render()
+            widget.draw_frame(values)
             drawn.append(time.perf_counter() - start)
             png_of_canvas(widget.figure)
             encoded.append(time.perf_counter() - start)
@@ -71,15 +72,18 @@ def time_trackball_drag(moves=20):
     """Chapter 12's mouse demo: seconds per drag step (the trackball, then the redraw, without the PNG ipympl makes)."""
     from matplotlib.backend_bases import MouseButton, MouseEvent
 
+    def mouse(name, x, y):
+        canvas.callbacks.process(name, MouseEvent(name, canvas, x, y, button=MouseButton.LEFT))
+
     demo = mouse_trackball.TrackballDemo()
     canvas = demo.figure.canvas
     x, y = demo.figure.bbox.width / 2, demo.figure.bbox.height / 2
-    MouseEvent("button_press_event", canvas, x, y, button=MouseButton.LEFT)._process()
+    mouse("button_press_event", x, y)
     times = []
     for step in range(1, moves + 1):
         start = time.perf_counter()
-        MouseEvent("motion_notify_event", canvas, x + 5 * step, y + 2 * step, button=MouseButton.LEFT)._process()
-        demo.renderer.wait(10)  # drawn in layers on the demo's own thread, as each drag step is
+        mouse("motion_notify_event", x + 5 * step, y + 2 * step)
+        demo.renderer.wait(10)  # the aircraft alone drawn again, on the demo's own thread, as each drag step is
         times.append(time.perf_counter() - start)
     plt.close(demo.figure)
     return times

@@ -33,6 +33,21 @@ def pytest_collection_modifyitems(items):
             item.add_marker(pytest.mark.site)
 
 
+@pytest.fixture(autouse=True)
+def unfrozen_heap():
+    """Each test starts and ends with nothing frozen out of the garbage collector.
+
+    A live demo, once built, freezes what the kernel holds (``demo.keep_full_collections_short``),
+    as it should in a learner's kernel. In the test process that would keep every figure and
+    widget a test built, and any cycle among them, out of every later collection, test after
+    test: so the freeze is undone after each test. (A test of the freeze checks it before then.)
+    """
+    import gc
+
+    yield
+    gc.unfreeze()
+
+
 @pytest.fixture
 def rng():
     return np.random.default_rng(SEED)

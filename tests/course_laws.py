@@ -52,15 +52,11 @@ def assert_demo_draws(demo):
 
 
 def assert_demo_redraws_in_place(demo):
-    """A live demo's figure, redrawn through every sample call and back, looks as if drawn afresh.
+    """A figure redrawn through every sample call and back looks as if drawn afresh.
 
     That is what keeps its artists from piling up and its autoscaled limits from creeping.
     """
     from quatedu.course.demo import new_figure
-
-    def pixels(figure):
-        figure.canvas.draw()
-        return np.asarray(figure.canvas.buffer_rgba()).copy()
 
     calls = demo.sample_calls()
     fresh = new_figure()
@@ -68,30 +64,68 @@ def assert_demo_redraws_in_place(demo):
     used = new_figure()
     for values in [*calls, calls[0]]:
         demo.draw(**values, figure=used)
-    assert np.array_equal(pixels(used), pixels(fresh)), "redrawing into a used figure changed the picture"
-    if demo.picture is not None:  # and its widget, moving only what moves, shows each call as drawn afresh
-        widget = demo.widget()
-        for values in [*calls, calls[0]]:
-            widget.render(values)
-            assert np.array_equal(pixels(widget.figure), pixels(demo.draw(**values, figure=new_figure()))), \
-                f"show() left the picture unlike a fresh draw at {values}"
+    assert np.array_equal(_whole_draw(used), _whole_draw(fresh)), "redrawing into a used figure changed the picture"
 
 
-def assert_demo_layers_look_like_a_whole_redraw(demo):
-    """The live demo, as its widget renders it (in layers, through its picture's ``show``
-    while only moving controls change), matches the drawing function's whole render."""
+def _whole_draw(figure):
+    figure.canvas.draw()
+    return np.asarray(figure.canvas.buffer_rgba()).copy()
+
+
+#: How far past a moving artist's own pixels a blitted frame may differ from a whole draw: the
+#: one pixel of its anti-aliased edge, which Agg blends with whatever lies beneath it there.
+EDGE_PIXELS = 1
+
+
+def moving_coverage(figure):
+    """Where the figure's moving artists (those marked with ``demo.moves``) draw, widened by
+    EDGE_PIXELS: each drawn alone on a clear canvas, as a live demo draws them on each step."""
+    from quatedu.course.demo import Blitter
+
+    blitter = Blitter(figure)
+    blitter.draw_whole()  # (a whole draw places everything: limits, views, titles)
+    renderer = figure.canvas.get_renderer()
+    renderer.clear()
+    blitter.draw_moving()
+    covered = np.asarray(renderer.buffer_rgba())[..., 3] > 0
+    for _ in range(EDGE_PIXELS):
+        grown = covered.copy()
+        grown[1:] |= covered[:-1]
+        grown[:-1] |= covered[1:]
+        grown[:, 1:] |= covered[:, :-1]
+        grown[:, :-1] |= covered[:, 1:]
+        covered = grown
+    return covered
+
+
+def assert_blits_like_a_whole_draw(shown, whole, covered, where=""):
+    """A blitted frame (``shown``) is the whole draw of the same state (``whole``) everywhere but
+    under the moving artists (``covered``, see ``moving_coverage``).
+
+    Under them it may differ: a step draws the moving artists over every still one, where a
+    whole draw interleaves them by zorder (a still legend over a moving line; in 3-D, a still
+    surface in front of a moving one is drawn behind it), and their anti-aliased edges blend
+    with what lies beneath. Everywhere else the pixels are the still ones a whole draw kept, so
+    they must be equal exactly: a difference there is a marked artist that show did not move, an
+    unmarked one it changed, or one it made or removed.
+    """
+    outside = np.any(shown != whole, axis=-1) & ~covered
+    assert not outside.any(), (f"{outside.sum()} pixels away from the moving artists differ from a whole draw{where}, "
+                               f"the first at (row, column) {tuple(int(n) for n in np.argwhere(outside)[0])}")
+
+
+def assert_demo_blits_like_a_whole_draw(demo):
+    """The live demo, as its widget draws it (through its picture's ``show`` and blitting while
+    only moving controls change), matches the drawing function's whole draw of the same values."""
     from quatedu.course.demo import new_figure
 
     widget = demo.widget()
-    live, whole = widget.figure, new_figure()
-    for values in demo.sample_calls() * 2:  # the still layer both kept and renewed
-        widget.render(values)
-        demo.draw(**values, figure=whole)
-        whole.canvas.draw()
-        shown = np.asarray(live.canvas.buffer_rgba()).astype(int)
-        expected = np.asarray(whole.canvas.buffer_rgba()).astype(int)
-        differing = np.mean(np.abs(shown - expected).max(axis=-1) > 40)
-        assert differing < 0.002, f"{differing:.2%} of the pixels differ at {values}"
+    for values in demo.sample_calls() * 2:  # (the picture both kept and drawn again)
+        widget.draw_frame(values)
+        shown = np.asarray(widget.figure.canvas.buffer_rgba()).copy()
+        fresh = new_figure()
+        demo.draw(**values, figure=fresh)
+        assert_blits_like_a_whole_draw(shown, _whole_draw(fresh), moving_coverage(fresh), f" at {values}")
 
 
 def assert_demo_widget(demo):
@@ -127,7 +161,7 @@ def chapter_laws(chapter, cases):
     @pytest.mark.slow
     @pytest.mark.parametrize("name", demos)
     def test_demo_redraws_only_what_moved_and_looks_the_same(name):
-        assert_demo_layers_look_like_a_whole_redraw(chapter.DEMOS[name])
+        assert_demo_blits_like_a_whole_draw(chapter.DEMOS[name])
 
     @pytest.mark.parametrize("name", demos)
     def test_demo_builds_a_widget_with_its_controls(name):

@@ -1,4 +1,4 @@
-"""The Demo machinery shared by the chapters: a live demo keeps up with a hand."""
+"""The Demo machinery shared by the chapters: a live demo keeps up with a hand, and what it shows is the picture."""
 
 import gc
 import threading
@@ -6,8 +6,10 @@ import time
 import weakref
 
 import ipywidgets
+import numpy as np
+from course_laws import assert_blits_like_a_whole_draw, moving_coverage
 
-from quatedu.course.demo import Demo, LatestOnly, slider
+from quatedu.course.demo import MOVING, Demo, LatestOnly, moves, new_figure, panels, slider
 
 
 def test_a_fast_drag_drops_stale_values_and_ends_on_the_latest():
@@ -120,77 +122,195 @@ def test_the_demo_png_holds_exactly_the_pixels_agg_rendered():
     assert np.array_equal(decoded, np.asarray(figure.canvas.buffer_rgba())[..., :3])
 
 
-def _legend_drawing(colour="tab:orange", label="the path", where="upper left"):
-    from quatedu.course.demo import panels
-
-    def draw(t, figure=None):
-        figure, (left, right) = panels(figure, (8, 4), None, "3d")
-        left.plot([0, t], [0, t], color=colour, label=label)  # the data move, the entry does not
-        left.legend(loc=where)
-        right.plot([0, t], [0, 1], [0, 1], color="k", label="an edge")
-        right.set(xlim=(0, 1), ylim=(0, 1), zlim=(0, 1))  # (a 3-D redraw sets its limits)
-        for legend in list(figure.legends):  # a figure's legends outlive its axes' contents: go
-            legend.remove()
-        figure.legend(loc="lower center")
-        return figure
-
-    return draw
-
-
 def _pixels(figure):
-    import numpy as np
-
     figure.canvas.draw()
     return np.asarray(figure.canvas.buffer_rgba()).copy()
 
 
-def test_a_redraw_puts_back_the_legend_it_asks_for_again():
-    import numpy as np
-
-    from quatedu.course.demo import new_figure
-
-    draw = _legend_drawing()
-    used = draw(0.2, figure=new_figure())
-    legend, figure_legend = used.axes[0].get_legend(), used.legends[0]
-    draw(0.7, figure=used)
-    assert used.axes[0].get_legend() is legend and used.legends == [figure_legend]
-    assert legend.axes is used.axes[0] and legend.get_figure(root=False) is used
-    assert np.array_equal(_pixels(used), _pixels(draw(0.7, figure=new_figure())))
-    used.axes[0].get_legend().remove()  # a kept legend can still be removed, as any other
-    assert used.axes[0].get_legend() is None
+def _shown(widget):
+    return np.asarray(widget.figure.canvas.buffer_rgba()).copy()
 
 
-def test_a_legend_that_would_say_or_look_different_is_made_anew():
-    import numpy as np
+def _line_picture(calls=None):
+    """A picture of one fixed control, colour, and one moving, t: a line rising to t, a marker
+    at its tip, a title that says t, over a still grid, a still curve and a still legend."""
 
-    from quatedu.course.demo import new_figure
+    def picture(colour="tab:blue", figure=None):
+        if calls is not None:
+            calls.append(colour)
+        fig, ax = panels(figure, (4, 3), None)
+        ax.plot(np.linspace(0, 1, 50), np.linspace(0, 1, 50) ** 2, color="0.6", label="t²")  # still
+        ax.set(xlim=(0, 1), ylim=(-1, 1))
+        ax.grid(True)
+        line = moves(ax.plot([0, 1], [0, 0], color=colour, lw=2, label="rising to t")[0])
+        tip = moves(ax.plot([1], [0], "o", color=colour)[0])
+        title = moves(ax.set_title(""))
+        ax.legend(loc="lower right")
 
-    used = new_figure()
-    for changed in [{"colour": "tab:blue"}, {"label": "another path"}, {"where": "lower right"}]:
-        _legend_drawing()(0.5, figure=used)
-        before = used.axes[0].get_legend()
-        draw = _legend_drawing(**changed)
-        draw(0.5, figure=used)
-        assert used.axes[0].get_legend() is not before, changed
-        assert np.array_equal(_pixels(used), _pixels(draw(0.5, figure=new_figure()))), changed
+        def show(t):
+            line.set_ydata([0, t])
+            tip.set_ydata([t])
+            title.set_text(f"t = {t:+.2f}")
+            return fig
+
+        return show
+
+    def draw(t, colour="tab:blue", figure=None):
+        return picture(colour, figure=figure)(t)
+
+    controls = lambda: {"t": slider(0.0, -1.0, 1.0, 0.05, "t"),
+                        "colour": ipywidgets.Dropdown(options=["tab:blue", "tab:red"], value="tab:blue")}
+    return Demo(draw, controls, picture, moving=("t",))
 
 
-def test_a_title_that_changes_keeps_the_place_a_whole_draw_gives_it():
-    """Titles are placed again only when how low they reach changes, not when they widen."""
-    import numpy as np
+def test_a_blitted_step_looks_like_a_whole_draw_of_the_same_state():
+    # (course_laws.assert_blits_like_a_whole_draw says where they may differ, and why)
+    demo = _line_picture()
+    widget = demo.widget()
+    for values in [{"t": t, "colour": colour} for colour in ("tab:blue", "tab:red") for t in (0.3, -0.8, 1.0, 0.0)]:
+        widget.draw_frame(values)
+        fresh = new_figure()
+        demo.draw(**values, figure=fresh)
+        whole, covered = _pixels(fresh), moving_coverage(fresh)
+        assert covered.any() and covered.mean() < 0.2  # the line, the tip and the title: a small part
+        assert_blits_like_a_whole_draw(_shown(widget), whole, covered, f" at {values}")
 
-    from quatedu.course.demo import Layers, new_figure, panels
 
-    def draw(title, figure=None):
-        figure, axes = panels(figure, (4, 3), None)
-        axes.plot([0, 1], [0, 1])
-        axes.xaxis.tick_top()  # tick labels above the axes: the title is lifted clear of them
-        axes.set_title(title)
-        return figure
+def test_a_step_that_forgot_to_move_an_artist_differs_from_a_whole_draw():
+    # the law's tolerance lets through only what lies under the moving artists as they are now
+    import pytest
 
-    live = new_figure()
-    layers = Layers(live)
-    for title in ["a", "a much wider title, (with) brackets: 1.234", "two\nlines", r"$\sum_{i=0}^{n} x_i$ reaches lower", "q"]:
-        draw(title, figure=live)
-        layers.render()
-        assert np.array_equal(np.asarray(live.canvas.buffer_rgba()), _pixels(draw(title, figure=new_figure()))), title
+    demo = _line_picture()
+    widget = demo.widget()
+    widget.draw_frame({"t": 0.9, "colour": "tab:blue"})
+    fresh = new_figure()
+    demo.draw(t=-0.9, figure=fresh)
+    with pytest.raises(AssertionError, match="away from the moving artists"):
+        assert_blits_like_a_whole_draw(_shown(widget), _pixels(fresh), moving_coverage(fresh))
+
+
+def test_only_a_control_that_does_not_move_draws_the_picture_again():
+    calls, whole_draws = [], []
+    widget = _line_picture(calls).widget()
+    widget.figure.canvas.mpl_connect("draw_event", lambda event: whole_draws.append(1))
+    assert calls == ["tab:blue"]  # the first image
+    for t in (0.1, 0.2, 0.3):
+        widget.controls["t"].value = t
+    assert calls == ["tab:blue"] and whole_draws == []  # steps: show, then the moving artists alone
+    widget.controls["colour"].value = "tab:red"
+    assert calls == ["tab:blue", "tab:red"] and len(whole_draws) == 1
+
+
+def test_the_moving_artists_are_left_out_of_the_whole_draw_and_drawn_over_it():
+    widget = _line_picture().widget()
+    moving = widget.blitter.moving
+    assert len(moving) == 3 and all(artist.get_animated() and artist in MOVING for artist in moving)
+    assert set(moving) == set(widget.figure.findobj(lambda artist: artist in MOVING))
+    assert [artist.get_text() for artist in moving if hasattr(artist, "get_text")] == ["t = +0.00"]
+
+
+def _body_picture():
+    """A 3-D picture: a still ghost triangle and still axes, and a moving triangle (a Poly3DCollection),
+    its edges (a Line3DCollection) and a Line3D, all turned about z by the moving angle."""
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
+
+    triangle = np.array([[1.0, 0, 0], [-0.5, 0.8, 0.2], [-0.5, -0.8, -0.2]])
+
+    def turned(angle):
+        c, s = np.cos(angle), np.sin(angle)
+        return triangle @ np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]])
+
+    def picture(figure=None):
+        fig, ax = panels(figure, (4, 4), "3d")
+        ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1))
+        ax.add_collection3d(Poly3DCollection([triangle], facecolor="0.85", alpha=0.5))  # still
+        body = moves(ax.add_collection3d(Poly3DCollection([triangle], facecolor="tab:orange", edgecolor="k")))
+        edges = moves(ax.add_collection3d(Line3DCollection([triangle[:2]], colors="tab:blue", linewidths=2)))
+        nose = moves(ax.plot([0, 1], [0, 0], [0, 0.5], color="tab:red")[0])
+
+        def show(angle):
+            corners = turned(angle)
+            body.set_verts([corners])
+            edges.set_segments([corners[:2]])
+            nose.set_data_3d(*np.transpose([[0, 0, 0], corners[0]]))
+            return fig
+
+        return show
+
+    return Demo(lambda angle, figure=None: picture(figure)(angle), lambda: {"angle": slider(0.0, -3.0, 3.0, 0.1, "angle")},
+                picture, moving=("angle",))
+
+
+def test_3d_moving_artists_are_projected_and_drawn_over_the_still_ones():
+    demo = _body_picture()
+    widget = demo.widget()
+    for angle in (0.5, 1.7, -2.9, 3.0):
+        widget.draw_frame({"angle": angle})
+        fresh = new_figure()
+        demo.draw(angle=angle, figure=fresh)
+        assert_blits_like_a_whole_draw(_shown(widget), _pixels(fresh), moving_coverage(fresh), f" at {angle}")
+
+
+def test_a_demo_without_a_picture_is_drawn_whole_each_time():
+    demo = _line_demo()
+    widget = demo.widget()
+    for angle in (0.4, -0.7):
+        widget.draw_frame({"angle": angle})
+        assert np.array_equal(_shown(widget), _pixels(demo.draw(angle, figure=new_figure())))
+
+
+def test_a_picture_that_marks_nothing_is_drawn_whole_each_time():
+    """An older picture, whose show draws anew what it drew last time: shown right, if slower."""
+    from quatedu.course.demo import remove_all
+
+    def picture(figure=None):
+        fig, ax = panels(figure, (3, 2), None)
+        ax.set_ylim(-1, 1)
+        drawn = []
+
+        def show(angle):
+            remove_all(drawn)
+            drawn.extend(ax.plot([0, 1], [0, angle], color="k"))
+            ax.set_title(f"{angle:.1f}")
+            return fig
+
+        return show
+
+    demo = Demo(lambda angle, figure=None: picture(figure)(angle), lambda: {"angle": slider(0.0, -1.0, 1.0, 0.1, "angle")},
+                picture, moving=("angle",))
+    widget = demo.widget()
+    for angle in (0.4, -0.7):
+        widget.draw_frame({"angle": angle})
+        assert np.array_equal(_shown(widget), _pixels(demo.draw(angle, figure=new_figure())))
+
+
+def test_panels_clears_a_used_figure_and_lays_it_out_afresh():
+    figure = new_figure()
+    _, (left, right) = panels(figure, (6, 3), None, "3d")
+    left.plot([0, 1], [0, 1])
+    figure.subplots_adjust(left=0.3)
+    figure.suptitle("old")
+    _, axes = panels(figure, (4, 3), None)
+    assert figure.axes == [axes] and not axes.lines and axes is not left
+    assert figure.get_suptitle() == "" and tuple(figure.get_size_inches()) == (4, 3)
+    assert np.array_equal(_pixels(figure), _pixels(panels(new_figure(), (4, 3), None)[0]))
+
+
+def test_a_saved_live_figure_holds_its_moving_artists_too():
+    import io
+
+    import PIL.Image
+
+    demo = _line_picture()
+    widget = demo.widget()
+    widget.controls["t"].value = 0.7
+    assert widget.renderer.wait(10)
+    buffer = io.BytesIO()
+    widget.figure.savefig(buffer, format="png", dpi=widget.figure.dpi)  # (a saved figure draws its animated artists)
+    fresh = new_figure()
+    demo.draw(0.7, figure=fresh)
+    assert np.array_equal(np.asarray(PIL.Image.open(buffer).convert("RGBA")), _pixels(fresh))
+    widget.controls["t"].value = -0.2  # and the next step starts from the still pixels, not the saved frame
+    assert widget.renderer.wait(10)
+    demo.draw(-0.2, figure=fresh)
+    assert_blits_like_a_whole_draw(_shown(widget), _pixels(fresh), moving_coverage(fresh))
