@@ -1,7 +1,6 @@
 """Chapter 12, a mouse-driven trackball: drag the aircraft; ArcBall against Bell and a naive mapping."""
 
 import functools
-import threading
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -9,7 +8,7 @@ import numpy as np
 from .. import directions, rotation
 from ..rotation import IDENTITY
 from ..trackball import ArcBall, BellTrackball, NaiveTrackball
-from .demo import Demo, LatestOnly, Layers, empty, keep_full_collections_short, new_figure, panels
+from .demo import Blitter, Demo, LatestOnly, keep_full_collections_short, moves, new_figure, panels
 from .exercise import (
     as_array,
     calls,
@@ -20,7 +19,7 @@ from .exercise import (
     reads_no_input,
     say,
 )
-from .kit import bare_3d, body_legend, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
+from .kit import aircraft_triangles, bare_3d, body_legend, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
 
 #: The trackball mappings a learner can pick in chapter 12.
 TRACKBALLS = {"ArcBall (Shoemake)": ArcBall, "Bell": BellTrackball, "naive": NaiveTrackball}
@@ -28,14 +27,32 @@ TRACKBALLS = {"ArcBall (Shoemake)": ArcBall, "Bell": BellTrackball, "naive": Nai
 
 def draw_trackball_view(ax, q):
     """The aircraft turned by q, seen as the trackball sees the screen: x right, y up, z at you."""
-    empty(ax)  # (not ax.clear(), which builds its ticks anew: a third of a drag step)
-    draw_body(ax, q, label=True)
+    trackball_view(ax)(q)
+
+
+def trackball_view(ax):
+    """``draw_trackball_view``'s still part, drawn once into ``ax``; returns ``show(q)``, which
+    turns the aircraft and its axes (the artists it marks as moving) to q."""
+    body, body_axes = draw_body(ax, IDENTITY, label=True)
+    moves(body, body_axes)
     rim = np.linspace(0, 2 * np.pi, 100)  # the ball's edge, seen from +z: inside it and outside, a drag turns differently
     ax.plot(np.cos(rim), np.sin(rim), np.zeros_like(rim), color="0.5", ls="--", lw=1, label="the ball's rim")
     bare_3d(ax, "drag me")
     ax.set_zlabel("")  # z points at you: its label would sit on its own, away from any axis
     ax.view_init(elev=90, azim=-90)
     body_legend(ax, loc="upper center", bbox_to_anchor=(0.5, 0.05), ncol=2, fontsize=8)  # under the view, off the body
+    triangles = aircraft_triangles()
+
+    def show(q):
+        body.set_verts(rotation.rotate(q, triangles))
+        tips = rotation.rotate(q, np.eye(3) * BODY_AXES_LENGTH)
+        body_axes.set_segments([[np.zeros(3), tip] for tip in tips])
+
+    return show
+
+
+#: How far the body's own axes reach in the trackball's view (draw_body's default).
+BODY_AXES_LENGTH = 1.3
 
 
 @functools.lru_cache(maxsize=16)
@@ -92,9 +109,11 @@ class TrackballDemo:
     screen points with y growing downward, so y is flipped here, once. "spin on" turns
     the aircraft on by the angular velocity the last drag left, for one second.
 
-    A drag step draws on a thread of its own (``demo.LatestOnly``) and sends the picture
-    at once: a fast drag drops the attitudes it had no time for, and never waits for a
-    second trip to the browser and back (``draw_idle``'s).
+    The view is drawn whole once (and whenever the browser asks the canvas for a whole
+    draw); a drag step turns only the aircraft and its axes and draws only them over the
+    still pixels (``demo.Blitter``), then sends the picture with ``canvas.blit``. It draws
+    on a thread of its own (``demo.LatestOnly``): a fast drag drops the attitudes it had no
+    time for, and never waits for a second trip to the browser and back (``draw_idle``'s).
     """
 
     def __init__(self, kind="ArcBall (Shoemake)"):
@@ -104,32 +123,33 @@ class TrackballDemo:
             self.figure = plt.figure(figsize=(5, 5))
         self.axes = self.figure.add_subplot(projection="3d")
         self.axes.disable_mouse_rotation()  # our trackball turns it, not mplot3d's
+        # the drag is ours: the toolbar neither pans nor zooms this axes, nor reports the mouse's
+        # place over it (a message to the browser on every move)
+        self.axes.set_navigate(False)
         self.kind = ipywidgets.Dropdown(options=list(TRACKBALLS), value=kind, description="trackball")
         self.spin_button = ipywidgets.Button(description="spin on")
         self.spin_button.on_click(lambda _: self.spin(1.0))
         self.rotation = IDENTITY
         self.ball = None
         canvas = self.figure.canvas
-        if hasattr(canvas, "toolbar_visible"):  # ipympl: the drag is ours, not pan or zoom
+        if hasattr(canvas, "toolbar_visible"):  # ipympl: no toolbar, header, footer or resize handle
             canvas.toolbar_visible = canvas.header_visible = canvas.footer_visible = canvas.resizable = False
-        if hasattr(canvas.toolbar, "_id_drag"):  # its x, y, z readout goes to the hidden footer: a message a move
-            canvas.mpl_disconnect(canvas.toolbar._id_drag)
-        self.layers = Layers(self.figure)
-        self._drawing = threading.Lock()  # one draw at a time: the drag's thread, or the browser's ask
-        canvas.draw = self._draw_in_layers
-        self.figure.stale_callback = None  # (pyplot's would ask the browser for a second draw of each step)
+        self.figure.stale_callback = None  # (pyplot's would ask the browser for a whole draw of each step)
+        self.turn = trackball_view(self.axes)
+        self.turn(self.rotation)
+        self.blitter = Blitter(self.figure)
+        self.blitter.draw_whole()  # the first picture, now (and the still pixels each step starts from)
         self.renderer = LatestOnly(self._show)
         canvas.mpl_connect("button_press_event", self.press)
         canvas.mpl_connect("motion_notify_event", self.drag)
         canvas.mpl_connect("button_release_event", self.release)
-        draw_trackball_view(self.axes, self.rotation)  # the first picture, now (the canvas draws it when shown)
         keep_full_collections_short()
 
     def _screen_point(self, event):
         return (event.x, self.figure.bbox.height - event.y)
 
     def press(self, event):
-        self.axes.button_pressed = None  # (else mplot3d's own drag handler asks for a draw of every move)
+        self.axes.button_pressed = None  # (else mplot3d's own drag handler asks for a whole draw of every move)
         width, height = self.figure.bbox.width, self.figure.bbox.height
         self.ball = TRACKBALLS[self.kind.value]((width / 2, height / 2), 0.45 * min(width, height), initial=self.rotation)
         self.ball.push(self._screen_point(event))
@@ -154,24 +174,16 @@ class TrackballDemo:
         self.renderer.submit(self.rotation)
 
     def _show(self, q):
-        with self._drawing:
-            draw_trackball_view(self.axes, q)
-        self.figure.canvas.draw()
+        """One drag step: the aircraft turned to q, drawn over the still pixels, and sent.
 
-    def _draw_in_layers(self):
-        """The canvas's draw, keeping as pixels what did not move: a drag step redraws only the aircraft.
-
-        What ipympl's draw does (Agg renders, then the changed pixels go to the browser),
-        with ``demo.Layers`` doing the render.
+        (A whole draw the browser asked for at the same moment, which only a resize or a
+        reload does, could draw the still pixels while the step draws over them; the next
+        whole draw mends that.)
         """
-        canvas = self.figure.canvas
-        with self._drawing:
-            canvas._png_is_old = True  # (webagg's flag: there are new pixels to send)
-            try:
-                self.layers.render()
-            finally:
-                if hasattr(getattr(canvas, "manager", None), "refresh_all"):
-                    canvas.manager.refresh_all()
+        with self.blitter.lock:
+            self.turn(q)
+            self.blitter.draw_step()
+            self.figure.canvas.blit(self.figure.bbox)  # ipympl sends what changed; Agg alone has nothing to send
 
     def _ipython_display_(self):
         """The controls, then the live figure, each displayed on its own.

@@ -431,60 +431,77 @@ def test_the_mouse_loop_demo_leaves_no_figure_to_pyplot():
     assert plt.get_fignums() == []
 
 
-def test_trackball_demo_turns_the_aircraft_on_a_real_matplotlib_drag():
+def _mouse(canvas, name, x, y):
+    """A mouse event as the canvas makes one, handed to what is connected to it (matplotlib's own way)."""
     from matplotlib.backend_bases import MouseButton, MouseEvent
 
+    event = MouseEvent(name, canvas, x, y, button=MouseButton.LEFT)
+    canvas.callbacks.process(name, event)
+
+
+def test_trackball_demo_turns_the_aircraft_on_a_real_matplotlib_drag():
     demo = chapter.TrackballDemo()
     canvas = demo.figure.canvas
     width, height = demo.figure.bbox.width, demo.figure.bbox.height
     start, end = (width / 2, height / 2), (width / 2 + 60, height / 2 + 20)
-    MouseEvent("button_press_event", canvas, *start, button=MouseButton.LEFT)._process()
-    MouseEvent("motion_notify_event", canvas, *end, button=MouseButton.LEFT)._process()
-    MouseEvent("button_release_event", canvas, *end, button=MouseButton.LEFT)._process()
+    _mouse(canvas, "button_press_event", *start)
+    _mouse(canvas, "motion_notify_event", *end)
+    _mouse(canvas, "button_release_event", *end)
     assert not np.allclose(demo.rotation, [1, 0, 0, 0])
     # dragging right carries the point of the ball facing you (+z) to the right (+x)
     assert qe.rotate(demo.rotation, [0, 0, 1])[0] > 0
     demo.spin(0.1)
 
 
-def test_trackball_canvas_draws_in_layers_and_looks_like_a_whole_render():
-    from matplotlib.backend_bases import MouseButton, MouseEvent
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
+def test_a_trackball_drag_step_looks_like_a_whole_draw_of_the_turned_aircraft():
+    from course_laws import assert_blits_like_a_whole_draw, moving_coverage
 
     demo = chapter.TrackballDemo()
     canvas = demo.figure.canvas
     x, y = demo.figure.bbox.width / 2, demo.figure.bbox.height / 2
-    MouseEvent("button_press_event", canvas, x, y, button=MouseButton.LEFT)._process()
-    canvas.draw()  # the first: the still layer is rendered
+    _mouse(canvas, "button_press_event", x, y)
     for step in range(1, 6):
-        MouseEvent("motion_notify_event", canvas, x + 15 * step, y + 5 * step, button=MouseButton.LEFT)._process()
+        _mouse(canvas, "motion_notify_event", x + 15 * step, y + 5 * step)
         assert demo.renderer.wait(10)  # the drag step is drawn on its own thread
-        canvas.draw()  # as ipympl does when the browser asks for the picture
-        assert demo.layers.still_key is not None  # it went through the layers
-        assert not demo.figure.stale  # else interactive pyplot asks for a draw again, and again
-        layered = np.asarray(canvas.buffer_rgba()).astype(int)
-        FigureCanvasAgg.draw(canvas)  # the whole figure, from nothing
-        whole = np.asarray(canvas.buffer_rgba()).astype(int)
-        assert np.mean(np.abs(layered - whole).max(axis=-1) > 40) < 0.002, f"drag step {step}"
+        stepped = np.asarray(canvas.buffer_rgba()).copy()
+        whole = chapter.new_figure(dpi=demo.figure.dpi)  # the same attitude, drawn whole
+        whole.set_size_inches(demo.figure.get_size_inches())
+        chapter.trackball_view(whole.add_subplot(projection="3d"))(demo.rotation)
+        whole.canvas.draw()
+        assert_blits_like_a_whole_draw(stepped, np.asarray(whole.canvas.buffer_rgba()).copy(),
+                                       moving_coverage(whole), f" at drag step {step}")
 
 
-def test_a_drag_step_sends_one_picture_and_asks_for_no_second_draw():
-    # mplot3d's own drag handler, and pyplot's stale figure, would each ask the browser for
-    # another draw of every step (ipympl's draw_idle): a second render and a second trip
+def test_a_drag_step_draws_only_the_aircraft_and_asks_for_no_whole_draw():
+    # mplot3d's own drag handler, and pyplot's stale figure, would each ask for a whole draw of
+    # every step (ipympl's draw_idle: a second render and a second trip to the browser); a whole
+    # draw, whoever asks for it, is a draw_event
     import matplotlib.pyplot as plt
-    from matplotlib.backend_bases import MouseButton, MouseEvent
 
     demo = chapter.TrackballDemo()
     canvas = demo.figure.canvas
-    asked, drawn = [], []
-    canvas.draw_idle = lambda *args, **kwargs: asked.append(1)
-    draw = canvas.draw
-    canvas.draw = lambda: (drawn.append(1), draw())
+    whole_draws = []
+    canvas.mpl_connect("draw_event", lambda event: whole_draws.append(1))
     x, y = demo.figure.bbox.width / 2, demo.figure.bbox.height / 2
     with plt.ion():  # as under %matplotlib widget
-        MouseEvent("button_press_event", canvas, x, y, button=MouseButton.LEFT)._process()
+        _mouse(canvas, "button_press_event", x, y)
         for step in range(1, 4):
-            MouseEvent("motion_notify_event", canvas, x + 15 * step, y, button=MouseButton.LEFT)._process()
+            _mouse(canvas, "motion_notify_event", x + 15 * step, y)
             assert demo.renderer.wait(10)
-    assert asked == []
-    assert 1 <= len(drawn) <= 3  # one per step at most (a fast drag may drop some)
+    assert whole_draws == []
+    assert [artist.get_animated() for artist in demo.blitter.moving] == [True, True]  # the aircraft and its axes
+
+
+def test_a_whole_draw_of_the_trackball_canvas_still_shows_the_aircraft():
+    from course_laws import assert_blits_like_a_whole_draw, moving_coverage
+
+    # the browser may ask the canvas to draw itself whole (a reload): the moving artists are drawn over it
+    demo = chapter.TrackballDemo()
+    demo.turn(qe.from_axis_angle([1, 1, 0], 1.0))
+    demo.figure.canvas.draw()
+    shown = np.asarray(demo.figure.canvas.buffer_rgba()).copy()
+    for artist in demo.blitter.moving:
+        artist.set_animated(False)  # (drawn in their places among the still ones)
+    demo.figure.canvas.draw()
+    whole = np.asarray(demo.figure.canvas.buffer_rgba()).copy()
+    assert_blits_like_a_whole_draw(shown, whole, moving_coverage(demo.figure))
