@@ -285,6 +285,8 @@ def test_a_picture_that_marks_nothing_is_drawn_whole_each_time():
 
 
 def test_panels_clears_a_used_figure_and_lays_it_out_afresh():
+    from matplotlib.text import Text
+
     figure = new_figure()
     _, (left, right) = panels(figure, (6, 3), None, "3d")
     left.plot([0, 1], [0, 1])
@@ -292,7 +294,7 @@ def test_panels_clears_a_used_figure_and_lays_it_out_afresh():
     figure.suptitle("old")
     _, axes = panels(figure, (4, 3), None)
     assert figure.axes == [axes] and not axes.lines and axes is not left
-    assert figure.get_suptitle() == "" and tuple(figure.get_size_inches()) == (4, 3)
+    assert "old" not in [text.get_text() for text in figure.findobj(Text)] and tuple(figure.get_size_inches()) == (4, 3)
     assert np.array_equal(_pixels(figure), _pixels(panels(new_figure(), (4, 3), None)[0]))
 
 

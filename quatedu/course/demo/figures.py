@@ -49,14 +49,3 @@ def remove_all(artists):
         artist.remove()
     artists.clear()
 
-
-def empty(axes):
-    """Remove what a drawing put on ``axes`` (lines, collections, patches, texts, images, tables,
-    the legend), keeping its ticks, labels, view and frame: quicker than ``axes.clear()``."""
-    remove_all([*axes.lines, *axes.collections, *axes.patches, *axes.texts, *axes.images, *axes.tables])
-    if axes.get_legend() is not None:
-        axes.get_legend().remove()
-    axes.set_prop_cycle(None)  # the next line takes the first colour again
-    if axes.name != "3d":  # (every 3-D drawing sets its limits: autoscaling them would be wasted)
-        axes.relim()  # forget the old data's extent: the next plot autoscales afresh
-        axes.set_autoscale_on(True)  # and limits the last call set by hand are free again
