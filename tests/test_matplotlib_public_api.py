@@ -79,8 +79,12 @@ def matplotlib_private_names():
 @functools.cache
 def matplotlib_method_names():
     """The names of the methods of matplotlib's and ipympl's classes (``draw``, ``legend``, ``blit``, ...)."""
-    return {name for cls in _matplotlib_classes() for name, value in inspect.getmembers(cls)
-            if not name.startswith("__") and inspect.isroutine(value)}
+    import warnings
+
+    with warnings.catch_warnings():  # (reading every member of ipympl's widgets reads deprecated ones too)
+        warnings.simplefilter("ignore", DeprecationWarning)
+        return {name for cls in _matplotlib_classes() for name, value in inspect.getmembers(cls)
+                if not name.startswith("__") and inspect.isroutine(value)}
 
 
 def _sources():
