@@ -25,6 +25,10 @@ from .kit import aircraft_triangles, bare_3d, body_legend, draw_body, presenter_
 TRACKBALLS = {"ArcBall (Shoemake)": ArcBall, "Bell": BellTrackball, "naive": NaiveTrackball}
 
 
+#: How far the body's own axes reach in the trackball's view (draw_body's default).
+BODY_AXES_LENGTH = 1.3
+
+
 def draw_trackball_view(ax, q):
     """The aircraft turned by q, seen as the trackball sees the screen: x right, y up, z at you."""
     trackball_view(ax)(q)
@@ -49,10 +53,6 @@ def trackball_view(ax):
         body_axes.set_segments([[np.zeros(3), tip] for tip in tips])
 
     return show
-
-
-#: How far the body's own axes reach in the trackball's view (draw_body's default).
-BODY_AXES_LENGTH = 1.3
 
 
 @functools.lru_cache(maxsize=16)
