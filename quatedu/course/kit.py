@@ -9,7 +9,7 @@ from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
 from .. import rotation
 from ..rotation import IDENTITY
-from .demo import Demo, panels, remove_all, slider
+from .demo import Demo, moves, panels, slider
 
 AXIS_COLOURS = ("tab:red", "tab:green", "tab:blue")  # x, y, z, as in most 3-D software
 BODY_AXES = "body x, y, z"  # the legend entry of the body's own axes
@@ -87,6 +87,16 @@ def draw_body(ax, q, alpha=1.0, axes_length=1.3, label=None):
     return drawn
 
 
+def update_body(drawn, q, axes_length=1.3):
+    """Turn what ``draw_body`` drew (the list it returned) by q, in place: a picture's ``show``
+    moves the aircraft and its axes this way instead of drawing them anew. ``axes_length`` is
+    the one ``draw_body`` was given."""
+    drawn[0].set_verts(rotation.rotate(q, aircraft_triangles()))
+    if len(drawn) > 1:
+        tips = rotation.rotate(q, np.eye(3) * axes_length)
+        drawn[1].set_segments([[np.zeros(3), tip] for tip in tips])
+
+
 def body_legend(ax, legend_ax=None, **options):
     """A legend of ax's labelled artists, the body's three axes in one entry "body x, y, z",
     followed by one for the aircraft's three faces "left wing, right wing, fin".
@@ -122,29 +132,37 @@ def draw_rotation(axis_x, axis_y, axis_z, angle_degrees, figure=None):
 
 
 def rotation_picture(figure=None):
-    """``draw_rotation``'s two 3-D axes and ghosts, drawn once; returns
-    ``show(axis_x, axis_y, axis_z, angle_degrees)``, which turns the aircraft and returns the figure."""
+    """``draw_rotation``'s two 3-D axes, ghosts, aircraft, axes, legend and titles, drawn once; returns
+    ``show(axis_x, axis_y, axis_z, angle_degrees)``, which turns the aircraft and returns the figure.
+
+    The aircraft, its axes, the rotation axis and the titles are what ``show`` moves
+    (every control moves them, so the picture takes none).
+    """
     fig, axes = panels(figure, (10, 5), "3d", "3d")
+    bodies, rotation_axes, titles = [], [], []
     for ax in axes:
         draw_body(ax, IDENTITY, alpha=0.25, label="before the turn")
+        body = draw_body(ax, IDENTITY, label=True)
+        moves(*body)
+        bodies.append(body)
+        rotation_axes.append(moves(ax.plot([0, 0], [0, 0], [0, 0], color="k", ls="--", lw=1, label="rotation axis")[0]))
         bare_3d(ax, "")
+        titles.append(moves(ax.title))
+    body_legend(axes[1], loc="upper left", bbox_to_anchor=(0.95, 1.0), fontsize="small")
+    suptitle = moves(fig.suptitle(""))
     fig.subplots_adjust(left=0.0, right=0.85, wspace=0.1)
-    moved = []
 
     def show(axis_x, axis_y, axis_z, angle_degrees):
-        remove_all(moved)
         axis = np.array([axis_x, axis_y, axis_z], float)
         if not np.any(axis):
             axis = np.array([0.0, 0.0, 1.0])  # a zero axis has no direction: show the z axis
         q = rotation.from_axis_angle(axis, np.deg2rad(angle_degrees))
         direction = axis / np.linalg.norm(axis)
-        for ax, quaternion, name in zip(axes, (q, -q), ("q", "−q")):
-            moved.extend(draw_body(ax, quaternion, label=True))
-            moved.extend(ax.plot(*np.transpose([-1.1 * direction, 1.1 * direction]), color="k", ls="--", lw=1,
-                                 label="rotation axis"))
-            ax.set_title(f"{name} = ({', '.join(signed(c) for c in quaternion)})")
-        body_legend(axes[1], loc="upper left", bbox_to_anchor=(0.95, 1.0), fontsize="small")
-        fig.suptitle(
+        for body, line, title, quaternion, name in zip(bodies, rotation_axes, titles, (q, -q), ("q", "−q")):
+            update_body(body, quaternion)
+            line.set_data_3d(*np.transpose([-1.1 * direction, 1.1 * direction]))
+            title.set_text(f"{name} = ({', '.join(signed(c) for c in quaternion)})")
+        suptitle.set_text(
             f"{angle_degrees:.0f}° about ({axis_x:g}, {axis_y:g}, {axis_z:g}): q and −q turn it alike".replace("-", "−")
         )
         return fig

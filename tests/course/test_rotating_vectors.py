@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
+from picture_laws import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -509,3 +510,9 @@ NOT_UNDERSTANDING = {
     test_every_checker_lists_the_answers_that_do_not_understand,
     test_checker_refuses_an_answer_that_does_not_understand,
 ) = refusal_laws(chapter, NOT_UNDERSTANDING)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(chapter.DEMOS))
+def test_demo_show_moves_only_the_artists_it_marks(name):
+    assert_show_moves_only_marked_artists(chapter.DEMOS[name])
