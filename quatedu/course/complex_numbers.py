@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from .demo import Demo, panels, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     PRINTED_TOLERANCE,
     TOLERANCE,
@@ -19,27 +19,40 @@ from .kit import LETTER_F, presenter_mode, show_animation  # noqa: F401  (re-exp
 
 def draw_complex_rotation(angle, figure=None):
     """The letter F turned by multiplying every point by e^{iθ} (θ = ``angle``, radians)."""
-    turn = np.exp(1j * angle)
+    return complex_rotation_picture(figure)(angle)
+
+
+def complex_rotation_picture(figure=None):
+    """``draw_complex_rotation``'s plane, circle, F and legend, drawn once; returns ``show(angle)``,
+    which turns the F, the arc and the segment to e^{iθ}, writes the title and returns the figure."""
     points = LETTER_F[:, 0] + 1j * LETTER_F[:, 1]
-    turned = turn * points
     fig, ax = panels(figure, (7, 5), None)
     circle = np.exp(1j * np.linspace(0, 2 * np.pi, 200))
     ax.plot(circle.real, circle.imag, color="0.85", lw=1, label="unit circle")
     ax.fill(points.real, points.imag, color="0.8", label="z")
-    ax.fill(turned.real, turned.imag, color="tab:blue", alpha=0.8, label=r"$e^{i\theta} z$")
-    arc = np.exp(1j * np.linspace(0, angle, 50)) * 0.3
-    ax.plot(arc.real, arc.imag, color="tab:red", lw=3, label=r"$\theta$")  # thick: the legend tells it from the thin segment
-    ax.plot([0, turn.real], [0, turn.imag], color="tab:red", lw=1.5, label=r"0 to $e^{i\theta}$")
-    ax.set(
-        xlim=(-1.3, 1.3), ylim=(-1.3, 1.3), aspect="equal", xlabel="real", ylabel="imaginary",
-        # (plain text, superscripts and all: mathtext would be parsed anew for every new angle)
-        title=f"θ = {np.rad2deg(angle):.0f}°,  eⁱᶿ = {round(turn.real, 3) + 0.0:.3f} {'−' if turn.imag < -0.0005 else '+'} {abs(turn.imag):.3f}i".replace("-", "−"),
-    )
+    turned = moves(ax.fill(points.real, points.imag, color="tab:blue", alpha=0.8, label=r"$e^{i\theta} z$")[0])
+    arc = moves(ax.plot([], [], color="tab:red", lw=3, label=r"$\theta$")[0])  # thick: the legend tells it from the thin segment
+    segment = moves(ax.plot([], [], color="tab:red", lw=1.5, label=r"0 to $e^{i\theta}$")[0])
+    ax.set(xlim=(-1.3, 1.3), ylim=(-1.3, 1.3), aspect="equal", xlabel="real", ylabel="imaginary")
+    title = moves(ax.set_title(""))
     ax.axhline(0, color="0.6", lw=0.5)
     ax.axvline(0, color="0.6", lw=0.5)
     ax.legend(loc="upper left", bbox_to_anchor=(1, 1))  # outside: inside, the turned F would run under it
     fig.subplots_adjust(left=0.13, right=0.7)
-    return fig
+
+    def show(angle):
+        turn = np.exp(1j * angle)
+        turned_points = turn * points
+        turned.set_xy(np.column_stack([turned_points.real, turned_points.imag]))
+        arc_points = np.exp(1j * np.linspace(0, angle, 50)) * 0.3
+        arc.set_data(arc_points.real, arc_points.imag)
+        segment.set_data([0, turn.real], [0, turn.imag])
+        # (plain text, superscripts and all: mathtext would be parsed anew for every new angle)
+        title.set_text(f"θ = {np.rad2deg(angle):.0f}°,  eⁱᶿ = {round(turn.real, 3) + 0.0:.3f} "
+                       f"{'−' if turn.imag < -0.0005 else '+'} {abs(turn.imag):.3f}i".replace("-", "−"))
+        return fig
+
+    return show
 
 
 def _complex_rotation_controls():
@@ -353,7 +366,7 @@ def check_rotate_2d_repair(function):
     )
 
 
-DEMOS = {"complex_rotation": Demo(draw_complex_rotation, _complex_rotation_controls)}
+DEMOS = {"complex_rotation": Demo(draw_complex_rotation, _complex_rotation_controls, complex_rotation_picture, moving=("angle",))}
 
 
 def complex_rotation_demo():
