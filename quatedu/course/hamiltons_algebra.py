@@ -4,7 +4,7 @@ import numpy as np
 
 from .. import algebra
 from ..quaternion import Quaternion
-from .demo import Demo, panels
+from .demo import Demo, moves, panels
 from .exercise import (
     calls,
     check,
@@ -26,37 +26,53 @@ def draw_product(p_text, q_text, figure=None):
     ``p_text`` and ``q_text`` are written like ``"i"``, ``"-k"`` or ``"1 + 2i - 3j + 0.5k"``.
     When both are ±1, ±i, ±j or ±k, the table cell of the product is highlighted.
     """
+    return product_picture(figure)(p_text, q_text)
+
+
+def product_picture(figure=None):
+    """``draw_product``'s Hamilton table and its title, drawn once; returns ``show(p_text, q_text)``,
+    which colours the product's cell, writes the products (or what could not be read) and returns the figure."""
     fig, (table_ax, text_ax) = panels(figure, (10, 4), None, None, width_ratios=(1.2, 1))
     units = np.eye(4)
     table_ax.set_axis_off()
     cells = [[str(Quaternion.from_array(algebra.multiply(a, b))) for b in units] for a in units]
-    table = table_ax.table(
+    table = moves(table_ax.table(
         cellText=cells, rowLabels=[f"   {name}   " for name in UNIT_NAMES],  # (spaces: room about the labels,
         colLabels=UNIT_NAMES, loc="center", cellLoc="center", rowLoc="center",  # whose cells fit their text)
-    )
+    ))
     table.scale(1, 2)
     table_ax.set_title("row × column; gold: the cell of p q, sign aside")
     text_ax.set_axis_off()
-    try:
-        p, q = Quaternion.parse(p_text), Quaternion.parse(q_text)
-    except ValueError as error:
-        text_ax.text(0, 0.5, str(error), wrap=True, color="tab:red")
+    products = moves(text_ax.text(0, 0.9, "", va="top", family="monospace"))
+    error = moves(text_ax.text(0, 0.5, "", wrap=True, color="tab:red"))
+
+    def show(p_text, q_text):
+        for row in range(4):
+            for column in range(4):
+                table[row + 1, column].set_facecolor("white")
+        try:
+            p, q = Quaternion.parse(p_text), Quaternion.parse(q_text)
+        except ValueError as reason:
+            products.set_text("")
+            error.set_text(str(reason))
+            return fig
+        error.set_text("")
+        row, column = _unit_index(p), _unit_index(q)
+        if row is not None and column is not None:
+            table[row + 1, column].set_facecolor("gold")
+        products.set_text("\n".join([
+            f"p = {p}",
+            f"q = {q}",
+            "",
+            f"p q = {p * q}",
+            f"q p = {q * p}",
+            "",
+            f"|p| |q| = {float(p.norm() * q.norm()):.4g}",
+            f"|p q|   = {float((p * q).norm()):.4g}",
+        ]))
         return fig
-    row, column = _unit_index(p), _unit_index(q)
-    if row is not None and column is not None:
-        table[row + 1, column].set_facecolor("gold")
-    lines = [
-        f"p = {p}",
-        f"q = {q}",
-        "",
-        f"p q = {p * q}",
-        f"q p = {q * p}",
-        "",
-        f"|p| |q| = {float(p.norm() * q.norm()):.4g}",
-        f"|p q|   = {float((p * q).norm()):.4g}",
-    ]
-    text_ax.text(0, 0.9, "\n".join(lines), va="top", family="monospace")
-    return fig
+
+    return show
 
 
 def _unit_index(q):
@@ -394,7 +410,7 @@ def check_inverse_repair(function):
     )
 
 
-DEMOS = {"product": Demo(draw_product, _product_controls)}
+DEMOS = {"product": Demo(draw_product, _product_controls, product_picture, moving=("p_text", "q_text"))}
 
 
 def product_demo():
