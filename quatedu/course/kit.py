@@ -117,6 +117,27 @@ def body_legend(ax, legend_ax=None, **options):
     return (legend_ax or ax).legend(*zip(*entries), handler_map={tuple: HandlerTuple(ndivide=None, pad=0)}, **options)
 
 
+def legend_row(legend, label):
+    """The row of ``legend`` that holds the entry ``label``: its sample and its text, in one box.
+
+    Hidden (``row.set_visible(False)``), the row is left out and the legend closes up around it,
+    as if it had been made without that entry: a picture's ``show`` hides the entry of an artist
+    that is off the picture this way, instead of making a new legend (mark the legend with ``moves``).
+    """
+    from matplotlib.offsetbox import OffsetBox, TextArea
+
+    (text,) = [text for text in legend.get_texts() if text.get_text() == label]
+
+    def rows(box):
+        for child in box.get_children():
+            if isinstance(child, TextArea) and text in child.get_children():
+                yield box
+            elif isinstance(child, OffsetBox):
+                yield from rows(child)
+
+    return next(rows(legend))
+
+
 def signed(c, digits=3):
     """c with its sign, "−" (U+2212) for minus, never "−0.000"."""
     return f"{round(c, digits) + 0.0:+.{digits}f}".replace("-", "−")

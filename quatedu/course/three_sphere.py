@@ -13,7 +13,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from .. import algebra, belt, interpolate, rotation, stereographic
 from ..kinematics import to_rotation_vector
-from .demo import Demo, panels, remove_all, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     as_sympy_column,
     calls,
@@ -30,6 +30,7 @@ from .kit import (  # noqa: F401  (presenter_mode and show_animation are re-expo
     aircraft_triangles,
     bare_3d,
     draw_body,
+    legend_row,
     presenter_mode,
     show_animation,
 )
@@ -120,31 +121,48 @@ def shadows_picture(figure=None):
     space.set_box_aspect((1, 1, 0.6), zoom=0.92)
     space.set_zlabel("w")
     space.view_init(elev=18, azim=-60)
-    moved = []
+
+    # what show moves: each panel's point, ray and shadow (hidden while off the picture), and its title
+    flat_ray = moves(flat.plot([], [], color="gold", lw=1.5, label="ray from −1")[0])
+    flat_shadow = moves(flat.plot([], [], "o", color="tab:blue", ms=9, label="shadow on w = 0")[0])  # (its value is in the title)
+    flat_point = moves(flat.plot([], [], "o", color="tab:red", ms=9, label="the point")[0])
+    flat_title = moves(flat.set_title("", fontsize=11))
+    flat_legend = moves(flat.legend(loc="lower left", fontsize=8))  # (it names the ray and the shadow only while they are drawn)
+    flat_rows = legend_row(flat_legend, "ray from −1"), legend_row(flat_legend, "shadow on w = 0")
+    space_point = moves(space.plot([], [], [], "o", color="tab:red", ms=8, label="the point")[0])
+    space_ray = moves(space.plot([], [], [], color="gold", lw=1.5, label="ray from −1")[0])
+    space_shadow = moves(space.plot([], [], [], "o", color="tab:blue", ms=8, label="shadow on w = 0")[0])
+    space_title = moves(space.set_title("", fontsize=11))
+    space_legend = moves(space.legend(loc="upper left", fontsize=8))
+    space_rows = legend_row(space_legend, "ray from −1"), legend_row(space_legend, "shadow on w = 0")
 
     def show(angle_degrees, azimuth_degrees):
-        remove_all(moved)
         angle, azimuth = np.deg2rad([angle_degrees, azimuth_degrees])
         on_circle = np.array([np.cos(angle), np.sin(angle)])
         shadow = stereographic.project(on_circle)[0]
-        if abs(shadow) < 1 / FAR_TOLERANCE:  # no ray from the light to itself
+        flat_ray.set_visible(bool(abs(shadow) < 1 / FAR_TOLERANCE))  # no ray from the light to itself
+        if flat_ray.get_visible():
             far = np.clip(shadow, -LIMIT, LIMIT)
             fraction = (far - 0) / shadow if shadow else 1.0  # how far along the ray to draw
-            moved.extend(flat.plot([0, far], [-1, -1 + fraction], color="gold", lw=1.5, label="ray from −1"))
-            if abs(shadow) <= LIMIT:
-                moved.extend(flat.plot([shadow], [0], "o", color="tab:blue", ms=9, label="shadow on w = 0"))  # (its value is in the title)
-        moved.extend(flat.plot([on_circle[1]], [on_circle[0]], "o", color="tab:red", ms=9, label="the point"))
-        flat.set_title(f"circle → line: {angle_degrees:g}° lands {_where_it_lands([shadow])}", fontsize=11)
-        flat.legend(loc="lower left", fontsize=8)
+            flat_ray.set_data([0, far], [-1, -1 + fraction])
+        flat_shadow.set_visible(bool(abs(shadow) <= LIMIT))
+        if flat_shadow.get_visible():
+            flat_shadow.set_data([shadow], [0])
+        flat_point.set_data([on_circle[1]], [on_circle[0]])
+        for row, line in zip(flat_rows, (flat_ray, flat_shadow)):
+            row.set_visible(line.get_visible())
+        flat_title.set_text(f"circle → line: {angle_degrees:g}° lands {_where_it_lands([shadow])}")
 
         point = sphere_point(angle, azimuth)
         shadow = stereographic.project(point)
-        moved.extend(space.plot([point[1]], [point[2]], [point[0]], "o", color="tab:red", ms=8, label="the point"))
-        if np.all(np.isfinite(shadow)) and np.linalg.norm(shadow) <= LIMIT:
-            moved.extend(space.plot([0, shadow[0]], [0, shadow[1]], [-1, 0], color="gold", lw=1.5, label="ray from −1"))
-            moved.extend(space.plot([shadow[0]], [shadow[1]], [0], "o", color="tab:blue", ms=8, label="shadow on w = 0"))
-        space.set_title(f"sphere → plane: lands {_where_it_lands(shadow)}", fontsize=11)
-        space.legend(loc="upper left", fontsize=8)
+        space_point.set_data_3d([point[1]], [point[2]], [point[0]])
+        on_the_picture = bool(np.all(np.isfinite(shadow)) and np.linalg.norm(shadow) <= LIMIT)
+        for artist in (space_ray, space_shadow, *space_rows):
+            artist.set_visible(on_the_picture)
+        if on_the_picture:
+            space_ray.set_data_3d([0, shadow[0]], [0, shadow[1]], [-1, 0])
+            space_shadow.set_data_3d([shadow[0]], [shadow[1]], [0])
+        space_title.set_text(f"sphere → plane: lands {_where_it_lands(shadow)}")
         return fig
 
     return show
@@ -180,15 +198,29 @@ def skeleton_circles(left=IDENTITY, samples=CURVE_SAMPLES):
     return algebra.multiply(left, circles)
 
 
-def _draw_skeleton(ax, left=IDENTITY, ghost=False):
+def _skeleton_labels(left=IDENTITY):
+    """The legend's names of the skeleton's circles, once moved by ``left`` (None: the circle is not named)."""
     moved = not np.allclose(left, IDENTITY)  # then a curve is a q, no longer the turns its name says
-    for (name, _, _, colour), circle in zip(SKELETON, skeleton_circles(left)):
+    return [name if not moved or name is None else name.split(":")[0] + ", moved by a" for name, *_ in SKELETON]
+
+
+def _draw_skeleton(ax, left=IDENTITY, ghost=False):
+    """The skeleton's shadows, left-multiplied by ``left``: dotted grey ("before") as a ghost, else in
+    their colours; returns their lines, which ``_move_skeleton`` moves."""
+    lines = []
+    for (name, _, _, colour), label, circle in zip(SKELETON, _skeleton_labels(left), skeleton_circles(left)):
         shadow = _clipped(stereographic.project(circle))
         if ghost:
-            ax.plot(*shadow.T, color="0.75", lw=1, ls=":", label="before" if name == SKELETON[0][0] else None)
+            lines += ax.plot(*shadow.T, color="0.75", lw=1, ls=":", label="before" if name == SKELETON[0][0] else None)
         else:
-            label = name if not moved or name is None else name.split(":")[0] + ", moved by a"
-            ax.plot(*shadow.T, color=colour, lw=1.8, label=label)
+            lines += ax.plot(*shadow.T, color=colour, lw=1.8, label=label)
+    return lines
+
+
+def _move_skeleton(lines, left):
+    """Move the lines ``_draw_skeleton`` drew to the skeleton left-multiplied by ``left``."""
+    for line, circle in zip(lines, skeleton_circles(left)):
+        line.set_data_3d(*_clipped(stereographic.project(circle)).T)
 
 
 def rotation_path_points(axis, angles_degrees):
@@ -219,25 +251,30 @@ def _path_picture(space, body, axis):
     """The projected 3-sphere and the aircraft, drawn once; returns ``show(angle_degrees)``.
 
     The animation (and the live demo) calls ``show`` for each frame and only the point of q,
-    the point of −q, the aircraft and the titles change; ``show`` returns the figure.
+    the point of −q, the aircraft, its axes and the titles change (marked with ``moves``); ``show``
+    returns the figure. Moving, the aircraft and its axes are drawn over everything that stays: over
+    the grey ghost, as in a whole draw, and over the dashed turn axis too, which a whole draw puts in
+    front of the aircraft.
     """
     direction = axis / np.linalg.norm(axis)
     _draw_skeleton(space)
     space.plot(*np.transpose([-LIMIT * direction, LIMIT * direction]), color="k", ls="--", lw=1.2, label="path of q(t): the line along n̂")
     space.plot([0], [0], [0], "s", color="k", ms=6, label="1 (identity) at the origin")
-    q_marker = _marker(space, np.zeros(3), color="tab:orange", ms=10, mec="k", label="q")
-    minus_q_marker = _marker(space, np.zeros(3), color="white", ms=9, mec="tab:orange", mew=2, label="−q")
+    q_marker = moves(_marker(space, np.zeros(3), color="tab:orange", ms=10, mec="k", label="q"))
+    minus_q_marker = moves(_marker(space, np.zeros(3), color="white", ms=9, mec="tab:orange", mew=2, label="−q"))
     bare_3d(space, "", limit=LIMIT)
+    space_title = moves(space.set_title("", fontsize=10))
     space.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.15, 1.02))
     space.view_init(elev=20, azim=-55)
 
     draw_body(body, IDENTITY, alpha=0.25)
-    aircraft = Poly3DCollection(aircraft_triangles(), facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5)
+    aircraft = moves(Poly3DCollection(aircraft_triangles(), facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5))
     body.add_collection3d(aircraft)
-    body_axes = [body.plot([0, 0], [0, 0], [0, 0], color=colour, lw=2, label=f"its {name} axis")[0] for colour, name in zip(AXIS_COLOURS, "xyz")]
+    body_axes = [moves(body.plot([0, 0], [0, 0], [0, 0], color=colour, lw=2, label=f"its {name} axis")[0]) for colour, name in zip(AXIS_COLOURS, "xyz")]
     body.plot(*np.transpose([-1.1 * direction, 1.1 * direction]), color="k", ls="--", lw=1, label="the turn axis n̂")
     body.plot([], [], "s", color="0.8", mec="k", ms=8, label="before the turn (q = 1)")  # the grey ghost, for the legend
     bare_3d(body, "")
+    body_title = moves(body.set_title("", fontsize=10))
     body.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.1, 1.02))
     for panel in (space, body):
         panel.set_box_aspect((1, 1, 1), zoom=0.88)  # room inside the panel for its axis labels
@@ -247,12 +284,12 @@ def _path_picture(space, body, axis):
         minus_shadow = stereographic.project(-q)
         _place(q_marker, shadow)
         _place(minus_q_marker, minus_shadow)
-        space.set_title(f"t = {angle_degrees:g}°: q lands {_where_it_lands(shadow)},\n−q lands {_where_it_lands(minus_shadow)}", fontsize=10)
+        space_title.set_text(f"t = {angle_degrees:g}°: q lands {_where_it_lands(shadow)},\n−q lands {_where_it_lands(minus_shadow)}")
         aircraft.set_verts(rotation.rotate(q, aircraft_triangles()))
         for line, tip in zip(body_axes, rotation.rotate(q, 0.9 * np.eye(3))):
             line.set_data_3d([0, tip[0]], [0, tip[1]], [0, tip[2]])
         written = ", ".join(f"{c:+.2f}" for c in np.round(q, 2) + 0.0)
-        body.set_title(f"aircraft turned by q = ({written})\n(−q turns it the same)", fontsize=10)
+        body_title.set_text(f"aircraft turned by q = ({written})\n(−q turns it the same)")
         return space.get_figure()
 
     return show
@@ -311,19 +348,36 @@ def draw_left_multiplication(angle_degrees=90.0, axis="(1, 1, 1)", figure=None):
     a is the turn by ``angle_degrees`` about ``axis`` (a name in ``AXES``). The identity
     moves to a; circles stay circles (or lines, when they pass through −1 after the move).
     """
-    a = rotation.from_axis_angle(AXES[axis], np.deg2rad(angle_degrees))
+    return left_multiplication_picture(axis, figure)(angle_degrees)
+
+
+def left_multiplication_picture(axis="(1, 1, 1)", figure=None):
+    """``draw_left_multiplication``'s dotted skeleton and legend for one axis, drawn once; returns
+    ``show(angle_degrees)``, which moves the coloured skeleton and the point 1 by a, names them and
+    writes the title, and returns the figure."""
     fig, space = panels(figure, (6.4, 5.4), "3d")
     _draw_skeleton(space, ghost=True)
-    _draw_skeleton(space, left=a)
-    moved_identity = stereographic.project(a)
-    if np.linalg.norm(moved_identity) <= LIMIT:
-        space.plot(*np.transpose([moved_identity]), "s", color="k", ms=7, label="where 1 went: a·1 = a")
+    skeleton = [moves(line) for line in _draw_skeleton(space)]
+    moved_identity = moves(space.plot([0.0], [0.0], [0.0], "s", color="k", ms=7, label="where 1 went: a·1 = a")[0])
     bare_3d(space, "", limit=LIMIT)
-    written = ", ".join(f"{c:+.2f}" for c in np.round(a, 2) + 0.0)
-    space.set_title(f"q ↦ a q, a = ({written}): {angle_degrees:g}° about {axis}\n1 lands {_where_it_lands(moved_identity)}", fontsize=10)
-    space.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.1, 1.0))
+    title = moves(space.set_title("", fontsize=10))
+    legend = moves(space.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.1, 1.0)))
+    names = legend.get_texts()[1:]  # after "before": the skeleton's named circles, whose names say whether they moved
+    identity_row = legend_row(legend, "where 1 went: a·1 = a")  # named only while it is on the picture
     space.view_init(elev=20, azim=-55)
-    return fig
+
+    def show(angle_degrees):
+        a = rotation.from_axis_angle(AXES[axis], np.deg2rad(angle_degrees))
+        _move_skeleton(skeleton, a)
+        for text, name in zip(names, [name for name in _skeleton_labels(a) if name]):
+            text.set_text(name)
+        _place(moved_identity, stereographic.project(a))  # hidden while off the picture
+        identity_row.set_visible(moved_identity.get_visible())
+        written = ", ".join(f"{c:+.2f}" for c in np.round(a, 2) + 0.0)
+        title.set_text(f"q ↦ a q, a = ({written}): {angle_degrees:g}° about {axis}\n1 lands {_where_it_lands(stereographic.project(a))}")
+        return fig
+
+    return show
 
 
 def _left_multiplication_controls():
@@ -385,23 +439,28 @@ def rotation_ball_picture(tilt_degrees=30.0, figure=None):
     u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 17), np.linspace(0, np.pi, 9))
     ball.plot_wireframe(BALL_RADIUS * np.sin(v) * np.cos(u), BALL_RADIUS * np.sin(v) * np.sin(u), BALL_RADIUS * np.cos(v), color="0.85", lw=0.5)
     ball.plot([], [], color="0.6", lw=1.2, label="boundary |θ| = π")  # the wireframe's own lines are too faint for a legend
-    (path,) = ball.plot([], [], [], color="tab:orange", lw=2, label="rotation vector θ n̂")
-    (now,) = ball.plot([], [], [], "o", color="tab:orange", mec="k", ms=9, label="now")
+    path = moves(ball.plot([], [], [], color="tab:orange", lw=2, label="rotation vector θ n̂")[0])
+    now = moves(ball.plot([], [], [], "o", color="tab:orange", mec="k", ms=9, label="now")[0])
+    jumps_at = moves(ball.plot([], [], [], "D", color="tab:purple", ms=7, label="leaves / re-enters (one rotation)")[0])
     bare_3d(ball, "", limit=BALL_RADIUS)
     ball.view_init(elev=20, azim=-55)
     ball.set_zlabel("")  # it would sit on the curves' axis label
+    ball_title = moves(ball.set_title("", fontsize=11))
+    ball_legend = moves(ball.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.1, 1.0)))
+    # the jumps are named only once there are some: the figure at the default, before the first,
+    # must not answer the chapter's question
+    jumps_row = legend_row(ball_legend, "leaves / re-enters (one rotation)")
 
     all_q = ball_path(BALL_TIMES, tilt)
     components = []
     for component, name, colour in zip(range(4), "wxyz", QUATERNION_COLOURS):
         curves.plot(np.degrees(BALL_TIMES), all_q[:, component], color=colour, alpha=0.25)
-        components += curves.plot([], [], color=colour, lw=2, label=name)
+        components.append(moves(curves.plot([], [], color=colour, lw=2, label=name)[0]))
     curves.plot([], [], color="0.5", alpha=0.35, lw=2, label="faint: the rest, to 720°")
-    at = curves.axvline(0.0, color="0.5", lw=1, label="t now")
+    at = moves(curves.axvline(0.0, color="0.5", lw=1, label="t now"))
     curves.set(xlabel="t (°)", ylabel="component of q(t)", xlim=(0, 720), ylim=(-1.1, 1.1), xticks=np.arange(0, 721, 180))
     curves.set_title("the quaternion's four components", fontsize=11)  # what they do is the question
     curves.legend(loc="lower left", fontsize=8, ncol=3)
-    jump_markers = []
 
     def show(angle_degrees):
         times = BALL_TIMES[BALL_TIMES <= np.deg2rad(angle_degrees) + 1e-12]
@@ -409,14 +468,10 @@ def rotation_ball_picture(tilt_degrees=30.0, figure=None):
         points = ball_points(q)
         path.set_data_3d(*_with_gaps(points).T)
         now.set_data_3d(*points[-1:].T)
-        remove_all(jump_markers)
         jumps = np.flatnonzero(np.linalg.norm(np.diff(points, axis=0), axis=-1) > BALL_RADIUS)
-        for n, index in enumerate(jumps):
-            pair = points[[index, index + 1]]
-            jump_markers.extend(ball.plot(*pair.T, "D", color="tab:purple", ms=7,
-                                          label="leaves / re-enters (one rotation)" if n == 0 else None))
-        ball.set_title(f"the rotation ball: {len(jumps)} jump(s) through the boundary", fontsize=11)
-        ball.legend(loc="upper left", fontsize=7, bbox_to_anchor=(-0.1, 1.0))
+        jumps_at.set_data_3d(*points[np.sort(np.concatenate([jumps, jumps + 1]))].T)  # where it leaves, and re-enters
+        ball_title.set_text(f"the rotation ball: {len(jumps)} jump(s) through the boundary")
+        jumps_row.set_visible(len(jumps) > 0)
         for line, component in zip(components, range(4)):
             line.set_data(np.degrees(times), q[:, component])
         at.set_xdata([angle_degrees, angle_degrees])
@@ -483,29 +538,33 @@ def _ribbon_quads(edges):
 
 
 def _belt_picture(space, sphere):
-    """The wall, ribbon and aircraft, and the ribbon's frames projected, drawn once; returns ``show``."""
+    """The wall, ribbon and aircraft, and the ribbon's frames projected, drawn once; returns ``show``,
+    which moves the ribbon, its edge, the aircraft, the projected frames and their end, and writes the titles.
+    Moving, the ribbon and the aircraft are drawn over the wall, which stands behind them in this view."""
     wall = np.array([[0, -0.6, -0.6], [0, 0.6, -0.6], [0, 0.6, 0.6], [0, -0.6, 0.6]])
     space.add_collection3d(Poly3DCollection([wall], facecolors="0.85", edgecolor="0.5"))
     start = belt_state(0.0)
-    ribbon = Poly3DCollection(_ribbon_quads(start["edges"]), facecolors="khaki", edgecolor="0.4", lw=0.4)
+    ribbon = moves(Poly3DCollection(_ribbon_quads(start["edges"]), facecolors="khaki", edgecolor="0.4", lw=0.4))
     space.add_collection3d(ribbon)
     space.plot([], [], "s", color="khaki", mec="0.4", ms=8, label="the ribbon")  # a Poly3DCollection has no legend sample
-    (edge,) = space.plot(*start["edges"][:, 0].T, color="tab:brown", lw=2.5, label="one edge of the ribbon")
+    edge = moves(space.plot(*start["edges"][:, 0].T, color="tab:brown", lw=2.5, label="one edge of the ribbon")[0])
     space.plot([], [], color="0.6", lw=6, label="the wall (fixed)")
-    aircraft = Poly3DCollection(start["aircraft"], facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5)
+    aircraft = moves(Poly3DCollection(start["aircraft"], facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5))
     space.add_collection3d(aircraft)
     space.plot([], [], "s", color=AIRCRAFT_FACE_COLOURS[0], mec="k", ms=8, label="the aircraft (its tail on the ribbon)")
     bare_3d(space, "", limit=1.3)
     space.set_xlim(-0.2, BELT_LENGTH + 0.6)
     space.set_box_aspect((2.8, 2.6, 2.6))
+    space_title = moves(space.set_title("", fontsize=11))
     space.legend(loc="upper left", fontsize=7)
     space.view_init(elev=22, azim=-62)
 
     sphere.plot(*np.transpose([[-LIMIT, 0, 0], [LIMIT, 0, 0]]), color=AXIS_COLOURS[0], lw=1, ls=":", label="x axis: turns about x")
-    (projected,) = sphere.plot([0, 0], [0, 0], [0, 0], color="tab:brown", lw=2.5, label="frames q(s), wall to aircraft, projected")
+    projected = moves(sphere.plot([0, 0], [0, 0], [0, 0], color="tab:brown", lw=2.5, label="frames q(s), wall to aircraft, projected")[0])
     sphere.plot([0], [0], [0], "s", color="k", ms=6, label="wall: q(0) = 1")
-    end_marker = _marker(sphere, np.zeros(3), color="tab:orange", mec="k", ms=8, label="aircraft end q(1)")
+    end_marker = moves(_marker(sphere, np.zeros(3), color="tab:orange", mec="k", ms=8, label="aircraft end q(1)"))
     bare_3d(sphere, "", limit=LIMIT)
+    sphere_title = moves(sphere.set_title("", fontsize=10))
     sphere.legend(loc="upper left", fontsize=7)
     sphere.view_init(elev=25, azim=-50)
 
@@ -515,13 +574,13 @@ def _belt_picture(space, sphere):
         edge.set_data_3d(*state["edges"][:, 0].T)
         aircraft.set_verts(state["aircraft"])
         phase = f"aircraft turned by {turn_degrees:.0f}° about x" if untwist == 0 else f"untwisting {untwist:.0%}, aircraft held still"
-        space.set_title(phase, fontsize=11)
+        space_title.set_text(phase)
         fine_frames = belt.ribbon_frames(np.deg2rad(turn_degrees), np.linspace(0, 1, CURVE_SAMPLES), untwist)
         projected.set_data_3d(*_clipped(stereographic.project(fine_frames)).T)
         _place(end_marker, stereographic.project(state["frames"][-1]))  # hidden at infinity (q(1) = −1)
         end = state["frames"][-1]
         written = ", ".join(f"{c:+.2f}" for c in np.round(end, 2) + 0.0)
-        sphere.set_title(f"the ribbon's end: q(1) = ({written})\nlands {_where_it_lands(stereographic.project(end))}", fontsize=10)
+        sphere_title.set_text(f"the ribbon's end: q(1) = ({written})\nlands {_where_it_lands(stereographic.project(end))}")
 
     return show
 
@@ -546,7 +605,7 @@ def belt_picture(figure=None):
         can_untwist = abs(turns - round(turns)) < 1e-9
         show_frames(turn_degrees, untwist if can_untwist else 0.0)
         if untwist and not can_untwist:
-            space.set_title(f"aircraft turned by {turn_degrees:g}°: no untwisting with\nboth ends held exists (it needs 720°)", fontsize=11)
+            space.title.set_text(f"aircraft turned by {turn_degrees:g}°: no untwisting with\nboth ends held exists (it needs 720°)")
         return fig
 
     return show
@@ -949,7 +1008,7 @@ def check_ball_point(function):
 DEMOS = {
     "shadows": Demo(draw_shadows, _shadow_controls, shadows_picture, moving=("angle_degrees", "azimuth_degrees")),
     "three_sphere": Demo(draw_three_sphere, _three_sphere_controls, three_sphere_picture, moving=("angle_degrees",)),
-    "left_multiplication": Demo(draw_left_multiplication, _left_multiplication_controls),
+    "left_multiplication": Demo(draw_left_multiplication, _left_multiplication_controls, left_multiplication_picture, moving=("angle_degrees",)),
     "rotation_ball": Demo(draw_rotation_ball, _ball_controls, rotation_ball_picture, moving=("angle_degrees",)),
     "belt": Demo(draw_belt, _belt_controls, belt_picture, moving=("turn_degrees", "untwist")),
 }
