@@ -6,7 +6,7 @@ import numpy as np
 from .. import algebra, euler, rotation
 from ..euler import SEQUENCES, from_euler
 from ..rotation import IDENTITY
-from .demo import Demo, panels, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     X,
     Y,
@@ -20,7 +20,15 @@ from .exercise import (
     reads_no_input,
     say,
 )
-from .kit import AXIS_COLOURS, bare_3d, body_legend, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
+from .kit import (  # noqa: F401  (re-exported for the chapter and its presenter page)
+    AXIS_COLOURS,
+    bare_3d,
+    body_legend,
+    draw_body,
+    presenter_mode,
+    show_animation,
+    turn_drawn_body,
+)
 
 AIRCRAFT_AXES = (
     ("roll: longitudinal x", [1, 0, 0]),
@@ -65,26 +73,34 @@ def draw_euler_explorer(seq, first, second, third, figure=None):
 
     The quaternion and the matrix are printed beside it.
     """
-    angles = np.array([first, second, third], float)
-    q = euler.from_euler(angles, seq, degrees=True)
-    R = rotation.to_matrix(q)
+    return euler_explorer_picture(seq, figure=figure)(first, second, third)
+
+
+def euler_explorer_picture(seq, figure=None):
+    """``draw_euler_explorer``'s axes, the aircraft before the turn and the legend, drawn once for the
+    convention ``seq``; returns ``show(first, second, third)``, which turns the aircraft, writes the
+    angles, the quaternion and the matrix, and returns the figure."""
     fig, (ax, text) = panels(figure, (10, 4.5), "3d", None)
     draw_body(ax, IDENTITY, alpha=0.25, label="before the turn")
-    draw_body(ax, q, label=True)
+    body = draw_body(ax, IDENTITY, label=True)  # the aircraft and its axes, turned by show
+    moves(*body)
     kind = "extrinsic (world axes)" if seq.islower() else "intrinsic (body axes)"
-    bare_3d(ax, f"'{seq}' {kind}: ({first:g}°, {second:g}°, {third:g}°)")
+    bare_3d(ax, "")
+    title = moves(ax.set_title(""))
     text.set_axis_off()
-    matrix_rows = "\n".join("  [" + "  ".join(f"{v:+.3f}" for v in row) + "]" for row in R)
-    w, x, y, z = (f"{c:+.4f}" for c in q)
-    text.text(
-        0,
-        0.95,
-        f"q = ({w}, {x},\n     {y}, {z})\n\nR =\n{matrix_rows}",  # two lines: it fits a presenter page's large type
-        va="top",
-        family="monospace",
-    )
+    numbers = moves(text.text(0, 0.95, "", va="top", family="monospace"))
     body_legend(ax, text, loc="lower left")
-    return fig
+
+    def show(first, second, third):
+        q = euler.from_euler(np.array([first, second, third], float), seq, degrees=True)
+        turn_drawn_body(body, q)
+        title.set_text(f"'{seq}' {kind}: ({first:g}°, {second:g}°, {third:g}°)")
+        matrix_rows = "\n".join("  [" + "  ".join(f"{v:+.3f}" for v in row) + "]" for row in rotation.to_matrix(q))
+        w, x, y, z = (f"{c:+.4f}" for c in q)
+        numbers.set_text(f"q = ({w}, {x},\n     {y}, {z})\n\nR =\n{matrix_rows}")  # two lines: it fits a presenter page's large type
+        return fig
+
+    return show
 
 
 def _euler_explorer_controls():
@@ -699,7 +715,8 @@ def _wrong_pitch_at_ninety(function, cases, message):
     return None
 
 
-DEMOS = {"euler_explorer": Demo(draw_euler_explorer, _euler_explorer_controls)}
+DEMOS = {"euler_explorer": Demo(draw_euler_explorer, _euler_explorer_controls, euler_explorer_picture,
+                                  moving=("first", "second", "third"))}
 
 
 def euler_explorer_demo():
