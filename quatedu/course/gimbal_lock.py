@@ -7,7 +7,7 @@ from matplotlib.lines import Line2D
 
 from .. import algebra, rotation
 from ..euler import GIMBAL_LOCK_TOLERANCE, euler_rate_jacobian, from_euler
-from .demo import Demo, panels, remove_all, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     X,
     Y,
@@ -21,7 +21,15 @@ from .exercise import (
     reads_no_input,
     say,
 )
-from .kit import AXIS_COLOURS, BODY_AXES, bare_3d, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
+from .kit import (  # noqa: F401  (re-exported for the chapter and its presenter page)
+    AXIS_COLOURS,
+    BODY_AXES,
+    bare_3d,
+    draw_body,
+    presenter_mode,
+    show_animation,
+    turn_drawn_body,
+)
 
 #: The rings of the gimbal: (name, local normal axis, radius); outer to inner, for 'ZYX'.
 GIMBAL_RINGS = (("yaw", 2, 1.55), ("pitch", 1, 1.35), ("roll", 0, 1.15))
@@ -52,16 +60,26 @@ def _ring_points(q, normal_axis, radius, count=80):
     return rotation.rotate(q, circle)
 
 
-def _draw_gimbal_into(ax, yaw, pitch, roll):
-    """The three rings, each with a mark so that its own turn shows, and the aircraft; returns what it drew."""
-    drawn = []
-    orientations = gimbal_ring_orientations(yaw, pitch, roll)
-    for (_, normal, radius), q, colour in zip(GIMBAL_RINGS, orientations, GIMBAL_COLOURS):
-        ring = _ring_points(q, normal, radius)
-        drawn.extend(ax.plot(*ring.T, color=colour, lw=3))
-        drawn.extend(ax.plot(*ring[0], "o", color=colour))
-    drawn.extend(draw_body(ax, orientations[-1]))
-    return drawn
+def _gimbal_into(ax):
+    """The three rings, each with a mark so that its own turn shows, and the aircraft, in ``ax``;
+    returns a function ``turn(yaw, pitch, roll)`` (radians) that turns them. All of it moves."""
+    rings = []
+    for colour in GIMBAL_COLOURS:
+        ring = moves(ax.plot([], [], [], color=colour, lw=3)[0])
+        mark = moves(ax.plot([], [], [], "o", color=colour)[0])
+        rings.append((ring, mark))
+    body = draw_body(ax, rotation.IDENTITY)
+    moves(*body)
+
+    def turn(yaw, pitch, roll):
+        orientations = gimbal_ring_orientations(yaw, pitch, roll)
+        for (_, normal, radius), q, (ring, mark) in zip(GIMBAL_RINGS, orientations, rings):
+            points = _ring_points(q, normal, radius)
+            ring.set_data_3d(*points.T)
+            mark.set_data_3d(*points[:1].T)
+        turn_drawn_body(body, orientations[-1])
+
+    return turn
 
 
 def det_euler_rate_jacobian(pitches):
@@ -97,18 +115,23 @@ def gimbal_picture(figure=None):
     curve.text(0, -0.03, "det J = 0", color="0.5", ha="center", va="top", fontsize=9)  # the grey line, named
     curve.set(xlabel="pitch (°)", ylabel="det J", xlim=(-95, 95))
     fig.subplots_adjust(wspace=0.35)  # the 3-D panel's z label clear of "det J"
-    moved = []
+    turn = _gimbal_into(ax)
+    title = moves(ax.set_title(""))
+    point = moves(curve.plot([0], [-1], "o", color="tab:red", ms=10)[0])
+    # labelled beside the point (one text: cheaper than a legend)
+    label = moves(curve.annotate("this attitude", (0, -1), xytext=(10, 0), textcoords="offset points", color="tab:red", va="center"))
+    det_title = moves(curve.set_title(""))
 
     def show(yaw, pitch, roll):
-        remove_all(moved)
-        moved.extend(_draw_gimbal_into(ax, *np.deg2rad([yaw, pitch, roll])))
-        ax.set_title(f"yaw {yaw:g}°, pitch {pitch:g}°, roll {roll:g}°".replace("-", "−"))
+        turn(*np.deg2rad([yaw, pitch, roll]))
+        title.set_text(f"yaw {yaw:g}°, pitch {pitch:g}°, roll {roll:g}°".replace("-", "−"))
         here = float(det_euler_rate_jacobian(pitch))
-        moved.extend(curve.plot([pitch], [here], "o", color="tab:red", ms=10))
-        side = 1 if pitch <= 0 else -1  # labelled beside the point, toward the middle (one text: cheaper than a legend)
-        moved.append(curve.annotate("this attitude", (pitch, here), xytext=(10 * side, 0), textcoords="offset points",
-                                    color="tab:red", ha="left" if side > 0 else "right", va="center"))
-        curve.set_title(f"det J = {round(here, 3) + 0.0:+.3f}  (0: gimbal lock)".replace("-", "−"))
+        point.set_data([pitch], [here])
+        side = 1 if pitch <= 0 else -1  # toward the middle
+        label.xy = (pitch, here)
+        label.set_position((10 * side, 0))
+        label.set_horizontalalignment("left" if side > 0 else "right")
+        det_title.set_text(f"det J = {round(here, 3) + 0.0:+.3f}  (0: gimbal lock)".replace("-", "−"))
         return fig
 
     return show
@@ -131,18 +154,39 @@ def draw_local_turns(pitch, turn, figure=None):
     Right: turn by a quaternion about the aircraft's own vertical axis, q ← q q_z.
     The dotted line is the path of the nose.
     """
-    fig, axes = panels(figure, (10, 4.8), "3d", "3d")
-    by_euler, by_quaternion, euler_nose, quaternion_nose = _nose_paths(pitch, turn)
-    titles = (f"Euler: yaw angle += {turn:.0f}°".replace("-", "−"), f"quaternion: local yaw {turn:.0f}°".replace("-", "−"))
-    for ax, path, nose, title in zip(axes, (by_euler, by_quaternion), (euler_nose, quaternion_nose), titles):
-        draw_body(ax, path[-1])
-        ax.plot(*(1.05 * nose).T, ":", color="k", lw=2)
-        bare_3d(ax, title)
+    return local_turns_picture(figure=figure)(pitch, turn)
+
+
+def local_turns_picture(figure=None, size=(10, 4.8), legend_fontsize=10):
+    """``draw_local_turns``'s two 3-D axes and the legend under them, drawn once; returns
+    ``show(pitch, turn)``, which turns the aircraft, draws the nose's paths, writes the titles
+    and returns the figure. Both controls move: nothing but the axes and the legend stays."""
+    fig, axes = panels(figure, size, "3d", "3d")
+    bodies, paths, titles = [], [], []
+    for ax in axes:
+        bodies.append(draw_body(ax, rotation.IDENTITY))
+        moves(*bodies[-1])
+        paths.append(moves(ax.plot([], [], [], ":", color="k", lw=2)[0]))
+        bare_3d(ax, "")
+        titles.append(moves(ax.set_title("")))
         ax.view_init(elev=20, azim=-50)
-    fig.suptitle(f"pitch {pitch:.0f}°".replace("-", "−") + " (−90°: nose straight up), then trying to yaw")
-    if not fig.legends:  # one legend under both panels, kept when the figure is drawn into again
-        fig.legend(handles=_local_turns_legend(), loc="lower center", ncol=4, fontsize=10)
-    return fig
+    heading = moves(fig.suptitle(""))
+    for legend in list(fig.legends):  # a figure drawn into before keeps its last legend
+        legend.remove()
+    fig.legend(handles=_local_turns_legend(), loc="lower center", ncol=4, fontsize=legend_fontsize)  # one, under both panels
+
+    def show(pitch, turn):
+        by_euler, by_quaternion, euler_nose, quaternion_nose = _nose_paths(pitch, turn)
+        texts = (f"Euler: yaw angle += {turn:.0f}°".replace("-", "−"), f"quaternion: local yaw {turn:.0f}°".replace("-", "−"))
+        for body, path, attitudes, nose, title, text in zip(bodies, paths, (by_euler, by_quaternion),
+                                                             (euler_nose, quaternion_nose), titles, texts):
+            turn_drawn_body(body, attitudes[-1])
+            path.set_data_3d(*(1.05 * nose).T)
+            title.set_text(text)
+        heading.set_text(f"pitch {pitch:.0f}°".replace("-", "−") + " (−90°: nose straight up), then trying to yaw")
+        return fig
+
+    return show
 
 
 def animate_gimbal_lock(pitch=-90, turn=60, frames=16):
@@ -153,12 +197,12 @@ def animate_gimbal_lock(pitch=-90, turn=60, frames=16):
     """
     from matplotlib.animation import FuncAnimation
 
-    fig, _ = panels(None, (9, 5), "3d", "3d")  # its size now; each frame redraws into its axes
-    fig.legend(handles=_local_turns_legend(), loc="lower center", ncol=4, fontsize=11)  # kept by every frame
+    fig = plt.figure()
+    show = local_turns_picture(fig, size=(9, 5), legend_fontsize=11)  # drawn once; each frame moves what moves
     fig.subplots_adjust(bottom=0.12)
 
     def frame(n):
-        draw_local_turns(pitch, turn * n / (frames - 1), figure=fig)
+        show(pitch, turn * n / (frames - 1))
 
     animation = FuncAnimation(fig, frame, frames=frames, interval=120)
     plt.close(fig)  # shown through the animation only
@@ -918,7 +962,7 @@ def check_yaw_left_repair(function):
 
 DEMOS = {
     "gimbal": Demo(draw_gimbal, _gimbal_controls, gimbal_picture, moving=("yaw", "pitch", "roll")),
-    "local_turns": Demo(draw_local_turns, _local_turn_controls),
+    "local_turns": Demo(draw_local_turns, _local_turn_controls, local_turns_picture, moving=("pitch", "turn")),
 }
 
 

@@ -7,6 +7,7 @@ import pytest
 import sympy as sp
 from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
 from scipy.spatial.transform import Rotation
+from show_moves import assert_show_moves_only_what_it_marks
 
 import quatedu as qe
 from quatedu.course import euler_angles
@@ -854,3 +855,11 @@ def test_adding_to_each_euler_angle_turns_about_its_own_axis():
         for n, axis in enumerate(axes):
             moved = Rotation.from_euler("ZYX", angles + 10 * np.eye(3)[n], degrees=True)
             assert np.allclose((moved * now.inv()).as_rotvec(), np.radians(10) * np.asarray(axis)), (seed, n)
+
+
+@pytest.mark.parametrize("name", ["gimbal", "local_turns"])
+def test_each_demos_show_moves_only_what_it_marks(name):
+    """The live demo draws the still parts once (the axes, the legends, the det J curve): show moves
+    the rings, the aircraft, the nose's path, the point and the titles, and leaves every other artist
+    as the picture drew it (none made, none removed)."""
+    assert_show_moves_only_what_it_marks(chapter.DEMOS[name])
