@@ -21,7 +21,7 @@ from .. import algebra, euler, rotation
 from .. import conventions as cv
 from ..camera import Camera
 from ..quaternion import Quaternion
-from .demo import Demo, panels, remove_all
+from .demo import Demo, moves, panels
 from .exercise import calls, check_choice, check_expression, check_function, say
 from .kit import AIRCRAFT_FACE_COLOURS, aircraft_triangles, bare_3d, presenter_mode  # noqa: F401  (re-exported for the presenter page)
 
@@ -479,18 +479,31 @@ def _coordinate(c):
     return "0" if rounded == 0 else f"{rounded:+.2f}".rstrip("0").rstrip(".").replace("-", "−")
 
 
-def _draw_turned(ax, turn, title):
-    """The aircraft turned by ``turn`` and where e_x goes, or "the box refuses"; returns what it drew."""
-    if turn is None:
-        ax.set_title(title)
-        return [ax.text2D(0.5, 0.5, "the box refuses", transform=ax.transAxes, ha="center", fontsize=14)]
-    triangles = np.array([[turn(vertex) for vertex in triangle] for triangle in aircraft_triangles()])
-    drawn = [ax.add_collection3d(Poly3DCollection(triangles, facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5))]
-    e_x = turn([1.0, 0.0, 0.0])
-    drawn.extend(ax.plot(*np.transpose([[0, 0, 0], 1.4 * e_x]), **E_X_LINE))
-    e_x_image, e_y_image = (", ".join(map(_coordinate, turn(e))) for e in ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]))
-    ax.set_title(f"{title}: eₓ → ({e_x_image})\ne_y → ({e_y_image})")  # (plain text: no mathtext to parse anew)
-    return drawn
+def _turned_into(ax):
+    """The aircraft, where e_x goes and "the box refuses" in ``ax`` (with its world axes); returns
+    ``show(turn, title)``, which turns them by ``turn`` (v ↦ the turned v) or, where ``turn`` is
+    None, shows only that the box refuses. All of it moves (what a refusing box shows is hidden)."""
+    world = _draw_world_axes(ax)
+    aircraft = Poly3DCollection(aircraft_triangles(), facecolors=AIRCRAFT_FACE_COLOURS, edgecolor="k", lw=0.5)
+    ax.add_collection3d(aircraft)
+    e_x = ax.plot([], [], [], **E_X_LINE)[0]
+    refuses = ax.text2D(0.5, 0.5, "the box refuses", transform=ax.transAxes, ha="center", fontsize=14)
+    title = ax.set_title("")
+    moves(*world, aircraft, e_x, refuses, title)
+
+    def show(turn, name):
+        for artist in (*world, aircraft, e_x):
+            artist.set_visible(turn is not None)
+        refuses.set_visible(turn is None)
+        if turn is None:
+            title.set_text(name)
+            return
+        aircraft.set_verts(np.array([[turn(vertex) for vertex in triangle] for triangle in aircraft_triangles()]))
+        e_x.set_data_3d(*np.transpose([[0, 0, 0], 1.4 * turn([1.0, 0.0, 0.0])]))
+        e_x_image, e_y_image = (", ".join(map(_coordinate, turn(e))) for e in ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]))
+        title.set_text(f"{name}: eₓ → ({e_x_image})\ne_y → ({e_y_image})")  # (plain text: no mathtext to parse anew)
+
+    return show
 
 
 def draw_which_convention(box_name, experiment, reading, figure=None):
@@ -509,25 +522,21 @@ def which_convention_picture(figure=None):
     (or says the box refuses) and returns the figure."""
     fig, axes = panels(figure, (9, 4.6), "3d", "3d")
     fig.subplots_adjust(top=0.8, bottom=0.2)  # room for two-line titles under the call, and the legend
-    world = []
+    turned = []
     for ax in axes:
         bare_3d(ax, "")
-        world.append(_draw_world_axes(ax))
+        turned.append(_turned_into(ax))
         ax.view_init(elev=22, azim=-58)
     for legend in list(fig.legends):  # a figure drawn into before keeps its last legend
         legend.remove()
     faces = [Patch(facecolor=colour, edgecolor="k", lw=0.5, label=label) for colour, label in zip(AIRCRAFT_FACE_COLOURS, AIRCRAFT_FACES)]
     fig.legend(handles=[Line2D([], [], **E_X_LINE), *faces], loc="lower center", ncols=2, fontsize=10)
-    moved = []
+    heading = moves(fig.suptitle("", fontsize=12))
 
     def show(box_name, experiment, reading):
-        remove_all(moved)
-        for n, (ax, box, world_axes) in enumerate(zip(axes, (mystery_box(box_name), quatedu_box()), world)):
-            turn = _turned_by(box, experiment, reading)
-            for artist in world_axes:  # (a box that refuses shows only that)
-                artist.set_visible(turn is not None)
-            moved.extend(_draw_turned(ax, turn, box_name if n == 0 else "quatedu"))
-        fig.suptitle(f"{experiment}, then {reading}", fontsize=12)
+        for show_turn, box, name in zip(turned, (mystery_box(box_name), quatedu_box()), (box_name, "quatedu")):
+            show_turn(_turned_by(box, experiment, reading), name)
+        heading.set_text(f"{experiment}, then {reading}")
         return fig
 
     return show

@@ -9,6 +9,7 @@ import pytest
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
 from scipy.spatial.transform import Rotation
+from show_moves import assert_show_moves_only_what_it_marks
 
 import quatedu as qe
 from quatedu import conventions as cv
@@ -606,13 +607,20 @@ def test_a_box_that_refuses_shows_only_that_and_the_next_call_draws_as_afresh(mo
     widget.draw_into_figure({"box_name": "box 2", "experiment": first, "reading": reading})
     refusing, quatedu = widget.figure.axes
     assert [t.get_text() for t in refusing.texts if t.get_visible()] == ["the box refuses"]
-    assert not refusing.collections and not any(line.get_visible() for line in refusing.lines)
-    assert quatedu.collections and all(line.get_visible() for line in quatedu.lines)
+    assert not any(artist.get_visible() for artist in [*refusing.collections, *refusing.lines])
+    assert quatedu.collections and all(artist.get_visible() for artist in [*quatedu.collections, *quatedu.lines])
     widget.draw_into_figure({"box_name": "box 1", "experiment": first, "reading": reading})
     widget.figure.canvas.draw()
     fresh = chapter.draw_which_convention("box 1", first, reading, figure=new_figure())
     fresh.canvas.draw()
     assert np.array_equal(np.asarray(widget.figure.canvas.buffer_rgba()), np.asarray(fresh.canvas.buffer_rgba()))
+
+
+def test_the_demos_show_moves_only_what_it_marks():
+    """The live demo draws the axes and the legend once: show turns the aircraft, moves e_x's line,
+    shows or hides what a refusing box hides and rewrites the titles, and leaves every other artist
+    as the picture drew it (none made, none removed)."""
+    assert_show_moves_only_what_it_marks(chapter.DEMOS["which_convention"])
 
 
 # --- claims the chapter makes, re-run ----------------------------------------------------------
