@@ -7,7 +7,7 @@ from matplotlib.ticker import NullFormatter
 from .. import algebra, directions, dual_quaternion, kinematics, rotation
 from ..euler import from_euler
 from ..rotation import IDENTITY
-from .demo import Demo, panels, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     Z,
     as_array,
@@ -143,34 +143,52 @@ def draw_log_branch(angle_degrees, figure=None):
     vector, 2 vec(log q) for the sign with w ≥ 0, against the angle turned, beside 2 vec(log q)
     of q as given.
     """
-    theta = np.deg2rad(angle_degrees)
-    q = rotation.from_axis_angle(Z, theta)
+    return log_branch_picture(figure=figure)(angle_degrees)
+
+
+def log_branch_picture(figure=None):
+    """``draw_log_branch``'s circle, curves, axes and legends, drawn once; returns
+    ``show(angle_degrees)``, which moves the arc, q, −q and the point on the curves, writes
+    both titles and returns the figure."""
     fig, (circle, curve) = panels(figure, (10, 4.4), None, None)
     around = np.linspace(0, 2 * np.pi, 121)
     circle.fill_between([0, 1.25], -1.25, 1.25, color="tab:blue", alpha=0.08, label="w ≥ 0: the sign kept")
     circle.plot(np.cos(around), np.sin(around), color="0.6", lw=1)
     # labelled above the circle, where q never goes (a sixth legend row would cover −q at some θ)
     circle.text(-1.2, 1.13, "grey circle: the turns about z, (cos φ, 0, 0, sin φ)", fontsize=8, va="center")
-    half = np.arctan2(q[3], q[0])  # the signed arc from 1 to q; log q = half · k (for q = −1, log picks the axis i)
-    arc = np.linspace(0, half, 40)
-    circle.plot(np.cos(arc), np.sin(arc), color="tab:orange", lw=4, label="log q: the arc from 1 (≤ π)")
-    circle.plot(q[0], q[3], "o", color="k", ms=10, label="q")
-    circle.plot(-q[0], -q[3], "o", mfc="white", mec="k", ms=10, label="−q (same rotation)")
-    circle.set(xlim=(-1.25, 1.25), ylim=(-1.25, 1.25), xlabel="w", ylabel="z", aspect="equal",
-               title=f"q = exp(θ k / 2), θ = {angle_degrees:.0f}°: |log q| = {abs(half):.2f} rad")
+    arc = moves(circle.plot([], [], color="tab:orange", lw=4, label="log q: the arc from 1 (≤ π)")[0])
+    q_point = moves(circle.plot([1], [0], "o", color="k", ms=10, label="q")[0])
+    minus_q_point = moves(circle.plot([-1], [0], "o", mfc="white", mec="k", ms=10, label="−q (same rotation)")[0])
+    circle.set(xlim=(-1.25, 1.25), ylim=(-1.25, 1.25), xlabel="w", ylabel="z", aspect="equal")
+    circle_title = moves(circle.set_title(""))
     circle.legend(loc="lower left", fontsize=8)
     angles = np.linspace(0, 720, 145)
     turns = rotation.from_axis_angle(Z, np.deg2rad(angles))
     curve.plot(angles, kinematics.to_rotation_vector(turns)[:, 2], color="tab:blue", lw=2, label="rotation vector (w ≥ 0)")
     curve.plot(angles, 2 * algebra.log(turns)[:, 3], "--", color="tab:orange", label="2 vec(log q), q as given")
-    rotvec = kinematics.to_rotation_vector(q)
-    curve.plot([angle_degrees], [rotvec[2]], "o", color="tab:blue", ms=10, label="at the slider's θ")
+    here = moves(curve.plot([0], [0], "o", color="tab:blue", ms=10, label="at the slider's θ")[0])
     curve.axhline(0, color="0.8", lw=1)
-    curve.set(xlabel="angle turned θ (°)", ylabel="z component (rad)", ylim=(-2 * np.pi - 0.3, 2 * np.pi + 0.3),
-              xticks=range(0, 721, 180), title=f"rotation vector: {round(float(np.degrees(rotvec[2]))) + 0:+d}° about z")  # (+ 0: no "-0")
+    curve.set(xlabel="angle turned θ (°)", ylabel="z component (rad)", xlim=(-36, 756),  # 0° to 720°, and 5% on each side
+              ylim=(-2 * np.pi - 0.3, 2 * np.pi + 0.3), xticks=range(0, 721, 180))
+    curve_title = moves(curve.set_title(""))
     curve.legend(loc="lower left", fontsize=8)
     fig.subplots_adjust(**LOG_BRANCH_MARGINS)
-    return fig
+
+    def show(angle_degrees):
+        theta = np.deg2rad(angle_degrees)
+        q = rotation.from_axis_angle(Z, theta)
+        half = np.arctan2(q[3], q[0])  # the signed arc from 1 to q; log q = half · k (for q = −1, log picks the axis i)
+        along = np.linspace(0, half, 40)
+        arc.set_data(np.cos(along), np.sin(along))
+        q_point.set_data([q[0]], [q[3]])
+        minus_q_point.set_data([-q[0]], [-q[3]])
+        circle_title.set_text(f"q = exp(θ k / 2), θ = {angle_degrees:.0f}°: |log q| = {abs(half):.2f} rad")
+        rotvec = kinematics.to_rotation_vector(q)
+        here.set_data([angle_degrees], [rotvec[2]])
+        curve_title.set_text(f"rotation vector: {round(float(np.degrees(rotvec[2]))) + 0:+d}° about z")  # (+ 0: no "-0")
+        return fig
+
+    return show
 
 
 def _log_branch_controls():
@@ -187,31 +205,48 @@ def draw_gyroscope(step, method, motion, renormalize=True, figure=None):
     attitude error (the angle of the turn from the exact attitude to the integrated one)
     against time, and, unrenormalised, how far |q| is from 1.
     """
+    return gyroscope_picture(method, motion, renormalize, figure=figure)(step)
+
+
+def gyroscope_picture(method, motion, renormalize=True, figure=None):
+    """``draw_gyroscope``'s axes, the exact path and the legends for one method and motion, drawn
+    once; returns ``show(step)``, which integrates with that step, moves the integrated path,
+    its end and the error curves, writes the error's title and returns the figure."""
     key = METHOD_NAMES.get(method, method)
-    t, path, exact = integrate_motion(motion, key, step, renormalize)
+    colour = METHOD_COLOURS[key]
     fig, (top, errors) = panels(figure, (10, 4.4), None, None)
     fine = np.linspace(0, DURATION, 200)
     exact_tip = rotation.rotate(gyroscope_motion(motion)[1](fine), Z)
-    tip = rotation.rotate(path, Z)
     top.plot(exact_tip[:, 0], exact_tip[:, 1], "--", color="0.5", lw=2, label="exact")
-    top.plot(tip[:, 0], tip[:, 1], ".-", color=METHOD_COLOURS[key], ms=4, label=method)
+    tip_path = moves(top.plot([], [], ".-", color=colour, ms=4, label=method)[0])
     top.plot(*exact_tip[-1, :2], "o", color="0.5", ms=9)
-    top.plot(*tip[-1, :2], "o", color=METHOD_COLOURS[key], ms=9)
+    tip_end = moves(top.plot([], [], "o", color=colour, ms=9)[0])
     top.set(xlim=(-1.05, 1.05), ylim=(-1.05, 1.05), aspect="equal", xlabel="x", ylabel="y",
             title="body z axis, seen from above (dots: the end)")
     top.legend(loc="upper right", fontsize=9)
-    error = np.maximum(rotation.angle_between(exact, path), ROUNDING_FLOOR)
-    errors.semilogy(t[1:], error[1:], color=METHOD_COLOURS[key], label="attitude error (rad)")
+    error_curve = moves(errors.semilogy([], [], color=colour, label="attitude error (rad)")[0])
     if not renormalize:
-        errors.semilogy(t[1:], np.maximum(np.abs(algebra.norm(path[1:]) - 1), ROUNDING_FLOOR), ":", color="k", lw=2,
-                        label="| |q| − 1 |, not renormalised")
-    errors.set(xlabel="time (s)", ylabel="attitude error (rad)", xlim=(0, DURATION), ylim=ERROR_LIMITS,
-               title=f"{method}, step {t[1]:.3f} s\nerror at {DURATION:g} s: {error[-1]:.1e} rad")
+        length_curve = moves(errors.semilogy([], [], ":", color="k", lw=2, label="| |q| − 1 |, not renormalised")[0])
+    errors.set(xlabel="time (s)", ylabel="attitude error (rad)", xlim=(0, DURATION), ylim=ERROR_LIMITS)
+    error_title = moves(errors.set_title(""))
     if not renormalize:
         errors.legend(loc="lower right", fontsize=9)  # (the errors run above: the floor is 1e-16)
     fig.suptitle(f"{motion}: the gyroscope integrated in body axes")
     fig.subplots_adjust(**GYROSCOPE_MARGINS)
-    return fig
+
+    def show(step):
+        t, path, exact = integrate_motion(motion, key, step, renormalize)
+        tip = rotation.rotate(path, Z)
+        tip_path.set_data(tip[:, 0], tip[:, 1])
+        tip_end.set_data(tip[-1:, 0], tip[-1:, 1])
+        error = np.maximum(rotation.angle_between(exact, path), ROUNDING_FLOOR)
+        error_curve.set_data(t[1:], error[1:])
+        if not renormalize:
+            length_curve.set_data(t[1:], np.maximum(np.abs(algebra.norm(path[1:]) - 1), ROUNDING_FLOOR))
+        error_title.set_text(f"{method}, step {t[1]:.3f} s\nerror at {DURATION:g} s: {error[-1]:.1e} rad")
+        return fig
+
+    return show
 
 
 def _gyroscope_controls():
@@ -860,8 +895,8 @@ def check_body_rate_from_two_attitudes(function):
 
 
 DEMOS = {
-    "log_branch": Demo(draw_log_branch, _log_branch_controls),
-    "gyroscope": Demo(draw_gyroscope, _gyroscope_controls),
+    "log_branch": Demo(draw_log_branch, _log_branch_controls, log_branch_picture, moving=("angle_degrees",)),
+    "gyroscope": Demo(draw_gyroscope, _gyroscope_controls, gyroscope_picture, moving=("step",)),
 }
 
 
