@@ -8,7 +8,7 @@ from matplotlib.legend_handler import HandlerTuple
 
 from .. import algebra, rotation
 from ..drift import gram_schmidt, half_turn_errors, naive_from_matrix, nearest_rotation
-from .demo import Demo, panels
+from .demo import Demo, moves, panels
 from .exercise import (
     calls,
     check_choice,
@@ -71,32 +71,58 @@ def stored_step_drift(steps, count, dtype):
 
 def draw_near_half_turn(angle_degrees, figure=None):
     """Matrix → quaternion error against the turn angle, naive formula versus Shepperd's."""
+    return near_half_turn_picture(figure=figure)(angle_degrees)
+
+
+def near_half_turn_picture(figure=None):
+    """``draw_near_half_turn``'s curves, axes and legends, drawn once; returns ``show(angle_degrees)``,
+    which marks each method's error at that angle, shows the legend that names the marks, writes
+    the title and returns the figure.
+
+    At 180° the naive formula divides by w = 0: it has no error to plot, so an X at the top
+    stands in for its mark, and a second legend, which names the X, replaces the first.
+    """
     angles = 180 - np.logspace(-8, 2, 300)
     naive, shepperd = half_turn_errors(angles)
-    naive_here, shepperd_here = half_turn_errors(np.array([angle_degrees]))
     fig, ax = panels(figure, (7, 4), None)
-    ax.loglog(180 - angles, np.maximum(naive, 1e-17), color="tab:red", label="naive: w = ½√(1 + tr R)")
-    ax.loglog(180 - angles, np.maximum(shepperd, 1e-17), color="tab:blue", label="Shepperd: the largest of 4w², 4x², 4y², 4z²")
-    where = max(180 - angle_degrees, 1e-8)  # (180° is drawn at 10⁻⁸, 0 error at 10⁻¹⁷: a log axis has no 0)
+    for legend in list(fig.legends):  # a figure drawn into before keeps its last legends
+        legend.remove()
+    naive_curve, = ax.loglog(180 - angles, np.maximum(naive, 1e-17), color="tab:red", label="naive: w = ½√(1 + tr R)")
+    shepperd_curve, = ax.loglog(180 - angles, np.maximum(shepperd, 1e-17), color="tab:blue", label="Shepperd: the largest of 4w², 4x², 4y², 4z²")
     here_style = dict(ms=8, mfc="white", mew=2, zorder=3, ls="none")  # white-faced, above the lines
-    broken = not np.isfinite(naive_here[0])
-    if broken:  # the formula divided by w = 0: no error to plot, a mark at the top instead
-        ax.plot([where], [1.0], "X", color="tab:red", ms=10, zorder=3, ls="none", label="naive: divides by w = 0")
-        here = ax.plot([where], [max(shepperd_here[0], 1e-17)], "o", color="tab:blue", **here_style)
-    else:
-        here = ax.plot([where], [max(naive_here[0], 1e-17)], "o", color="tab:red", **here_style)
-        here += ax.plot([where], [max(shepperd_here[0], 1e-17)], "o", color="tab:blue", **here_style)
-    naive_text = "divides by w = 0" if broken else f"{naive_here[0]:.1e}"
+    naive_here = moves(ax.plot([1], [1], "o", color="tab:red", **here_style)[0])
+    divides = moves(ax.plot([1], [1], "X", color="tab:red", ms=10, zorder=3, ls="none", label="naive: divides by w = 0")[0])
+    shepperd_here = moves(ax.plot([1], [1], "o", color="tab:blue", **here_style)[0])
     ax.set(xlim=(10**2.5, 10**-8.5), ylim=(10**-18, 10),  # fixed, whatever the angle (and 180° − angle falls to the right)
-           xlabel="180° − angle (degrees)  (180° drawn at 10⁻⁸)", ylabel="|q − q_true|  (≤ 10⁻¹⁷ drawn at 10⁻¹⁷)",
-           title=f"{angle_degrees:.6g}°: naive {naive_text}, Shepperd {shepperd_here[0]:.1e}".replace("e-", "e−"))
-    handles, labels = ax.get_legend_handles_labels()
-    handles.append(tuple(here))  # one entry for the marks of both methods at this angle, red and blue
-    labels.append("this angle")
-    ax.legend(handles, labels, handler_map={tuple: HandlerTuple(ndivide=None, pad=0.3)},
-              loc="upper left", fontsize="small")  # (small: clear of the naive curve's top end)
+           xlabel="180° − angle (degrees)  (180° drawn at 10⁻⁸)", ylabel="|q − q_true|  (≤ 10⁻¹⁷ drawn at 10⁻¹⁷)")
+    title = moves(ax.set_title(""))
+    # one entry for the marks of both methods at this angle, red and blue (blue alone where the X stands for red)
+    options = dict(handler_map={tuple: HandlerTuple(ndivide=None, pad=0.3)}, fontsize="small",  # (small: clear of the naive curve's top end)
+                   loc="upper left", bbox_to_anchor=(0, 0, 1, 1), bbox_transform=ax.transAxes)  # where the axes' own legend goes
+    marks = moves(fig.legend([naive_curve, shepperd_curve, (naive_here, shepperd_here)],
+                             [naive_curve.get_label(), shepperd_curve.get_label(), "this angle"], **options))
+    broken_marks = moves(fig.legend([naive_curve, shepperd_curve, divides, (shepperd_here,)],
+                                    [naive_curve.get_label(), shepperd_curve.get_label(), divides.get_label(), "this angle"], **options))
     fig.subplots_adjust(bottom=0.15)  # (room for the two-part axis label)
-    return fig
+
+    def show(angle_degrees):
+        (naive_error,), (shepperd_error,) = half_turn_errors(np.array([angle_degrees]))
+        where = max(180 - angle_degrees, 1e-8)  # (180° is drawn at 10⁻⁸, 0 error at 10⁻¹⁷: a log axis has no 0)
+        broken = not np.isfinite(naive_error)  # the formula divided by w = 0: a mark at the top instead
+        naive_here.set_visible(not broken)
+        divides.set_visible(broken)
+        marks.set_visible(not broken)
+        broken_marks.set_visible(broken)
+        if broken:
+            divides.set_data([where], [1.0])
+        else:
+            naive_here.set_data([where], [max(naive_error, 1e-17)])
+        shepperd_here.set_data([where], [max(shepperd_error, 1e-17)])
+        naive_text = "divides by w = 0" if broken else f"{naive_error:.1e}"
+        title.set_text(f"{angle_degrees:.6g}°: naive {naive_text}, Shepperd {shepperd_error:.1e}".replace("e-", "e−"))
+        return fig
+
+    return show
 
 
 def _half_turn_controls():
@@ -346,7 +372,7 @@ def check_shepperd(function):
     return check_function(function, rotation.from_matrix, cases, mistakes, as_rotation=True, what="your shepperd")
 
 
-DEMOS = {"near_half_turn": Demo(draw_near_half_turn, _half_turn_controls)}
+DEMOS = {"near_half_turn": Demo(draw_near_half_turn, _half_turn_controls, near_half_turn_picture, moving=("angle_degrees",))}
 
 
 def near_half_turn_demo():

@@ -8,6 +8,7 @@ import scipy.linalg
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
 from scipy.spatial.transform import Rotation
+from show_moves import assert_show_moves_only_what_it_marks
 
 import quatedu as qe
 from quatedu import Quaternion, drift
@@ -113,6 +114,14 @@ def test_exercise_slips_are_named(capsys):
         assert words in capsys.readouterr().out
 
 
+def shown_legend(figure):
+    """The one legend the near-half-turn figure shows (its picture makes two, one of them hidden:
+    at 180° the naive formula's mark is an X, which the other one names)."""
+    shown = [legend for legend in figure.legends if legend.get_visible()]
+    assert len(shown) == 1, shown
+    return shown[0]
+
+
 def test_the_half_turn_legend_covers_no_point_of_either_curve():
     """At every angle the dropdown offers, the legend sits where neither error curve runs."""
     from quatedu.course.demo import new_figure
@@ -121,7 +130,7 @@ def test_the_half_turn_legend_covers_no_point_of_either_curve():
         figure = chapter.draw_near_half_turn(angle, figure=new_figure())
         figure.canvas.draw()
         ax = figure.axes[0]
-        box = ax.get_legend().get_window_extent()
+        box = shown_legend(figure).get_window_extent()
         for line in ax.lines[:2]:  # the naive and the Shepperd curves
             points = line.get_transform().transform(line.get_xydata())
             inside = (points[:, 0] > box.x0) & (points[:, 0] < box.x1) & (points[:, 1] > box.y0) & (points[:, 1] < box.y1)
@@ -308,7 +317,7 @@ def test_the_marks_at_this_angle_of_both_methods_have_their_legend_entry():
     for angle in (179.99, 180.0):
         figure = chapter.draw_near_half_turn(angle, figure=new_figure())
         ax = figure.axes[0]
-        labels = [text.get_text() for text in ax.get_legend().get_texts()]
+        labels = [text.get_text() for text in shown_legend(figure).get_texts()]
         marks = [line for line in ax.lines[2:] if line.get_marker() == "o"]
         assert "this angle" in labels and {line.get_color() for line in marks} >= {"tab:blue"}
         assert all(line.get_label().startswith("_") for line in marks)  # drawn through the one tuple entry, not twice
@@ -378,3 +387,10 @@ def test_the_shepperd_exercise_s_hand_case_is_the_chapter_s_and_every_case_needs
         assert min(np.abs(scipy_q - qe.from_matrix(matrix)).max(), np.abs(scipy_q + qe.from_matrix(matrix)).max()) < 1e-12, description
     near = chapter._shepperd_cases()[3][1][0]
     assert np.abs(np.abs(chapter._naive_from_matrix(near)) - np.abs(qe.from_matrix(near))).max() > 1e-6  # naive fails the check at 179.9999° too
+
+
+def test_the_half_turns_show_moves_only_what_it_marks():
+    """The live demo draws the curves, the axes and both legends once: show moves the marks at this
+    angle, shows the legend that names them and rewrites the title, and leaves every other artist as
+    the picture drew it (none made, none removed)."""
+    assert_show_moves_only_what_it_marks(chapter.DEMOS["near_half_turn"])
