@@ -13,7 +13,7 @@ from .. import algebra, interpolate, rotation
 from ..interpolate import angular_speed, slerp, squad
 from ..quaternion import Quaternion
 from ..rotation import IDENTITY, to_matrix_assuming_unit
-from .demo import Demo, panels, remove_all, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     X,
     Y,
@@ -37,6 +37,7 @@ from .kit import (  # noqa: F401  (re-exported for the chapter and its presenter
     draw_body,
     presenter_mode,
     show_animation,
+    turn_body,
 )
 
 
@@ -87,9 +88,11 @@ def draw_interpolation(pair, t, shortest=True, figure=None):
 
 
 def interpolation_picture(pair, shortest=True, figure=None):
-    """What ``draw_interpolation`` draws whatever t is; returns ``show(t)``, which adds the rest.
+    """``draw_interpolation``'s figure, drawn once; returns ``show(t)``, which turns the aircraft
+    to slerp's q(t), puts the red lines at t and the title on t, and returns the figure.
 
-    ``show(t)`` puts the aircraft at slerp's q(t) and the red lines at t, and returns the figure.
+    (The live demo draws the aircraft, its axes and the title over the still picture: over the
+    sphere's circles too, which a whole redraw draws over the aircraft.)
     """
     q0, q1 = INTERPOLATION_PRESETS[pair]
     samples = np.linspace(0, 1, 201)
@@ -107,7 +110,7 @@ def interpolation_picture(pair, shortest=True, figure=None):
     for name, path in paths.items():
         style = "--" if name == "slerp" else "-"  # dashed: nlerp's line at 1 shows through
         lengths.plot(samples, algebra.norm(path), style, color=INTERPOLANT_COLOURS[name], label=name)
-    now_lines = [lengths.axvline(0, color="tab:red", lw=1, label="this t")]
+    now_lines = [moves(lengths.axvline(0, color="tab:red", lw=1, label="this t"))]
     lengths.set(xlabel="t", ylabel="|q(t)|", title="lerp leaves the sphere", ylim=(0, 1.1))
     lengths.set(xticks=[0, 0.5, 1], yticks=[0, 0.5, np.cos(np.pi / 4), 1], yticklabels=["0", "0.5", "0.707", "1"])
     lengths.legend(loc="lower left")
@@ -118,7 +121,7 @@ def interpolation_picture(pair, shortest=True, figure=None):
         speeds.plot(middle, np.degrees(speed), color=INTERPOLANT_COLOURS[name], label=name + (" (= lerp)" if name == "nlerp" else ""))
     if total is not None:
         speeds.axhline(np.degrees(total), color="0.6", ls="--", lw=1, label="mean")
-    now_lines.append(speeds.axvline(0, color="tab:red", lw=1, label="this t"))
+    now_lines.append(moves(speeds.axvline(0, color="tab:red", lw=1, label="this t")))
     speeds.set(xlabel="t", ylabel="angular speed (° per unit t)", title="slerp turns at constant speed")
     speeds.set_ylim(bottom=0)
     speeds.set_xticks([0, 0.5, 1])
@@ -126,13 +129,14 @@ def interpolation_picture(pair, shortest=True, figure=None):
     long_way = not shortest and algebra.dot(q0, q1) < 0  # nlerp's speed spikes where its chord passes near 0
     speeds.legend(loc="upper right" if long_way else "lower right", fontsize=9)  # (clear of the curves, at every t)
     fig.subplots_adjust(left=0.02, right=0.98, wspace=0.45, bottom=0.13)  # (the 3-D z label clear of |q(t)|)
-    aircraft = []
+    aircraft = draw_body(ax, q0, axes_length=0.6, label=True)
+    moves(*aircraft)
+    body_legend(ax, loc="upper left", fontsize=9)  # the nose tip, the body's red, green and blue axes, the dots
+    title = moves(ax.title)
 
     def show(t):
-        remove_all(aircraft)
-        aircraft.extend(draw_body(ax, _interpolants(q0, q1, t, shortest)["slerp"], axes_length=0.6, label=True))
-        body_legend(ax, loc="upper left", fontsize=9)  # the nose tip, the body's red, green and blue axes, the dots
-        ax.set_title(f"t = {t:.2f}")
+        turn_body(aircraft, interpolate.slerp(q0, q1, t, shortest=shortest), axes_length=0.6)
+        title.set_text(f"t = {t:.2f}")
         for line in now_lines:
             line.set_xdata([t, t])
         return fig
@@ -153,16 +157,28 @@ def animation_times(frames=17):
 def animate_interpolation(pair="half turn about z (180°)", frames=17):
     """lerp (used as if it were unit), nlerp and slerp side by side, as a jshtml-ready animation.
 
-    Its frames are ``animation_times(frames)``: t itself is each frame's value.
+    Its frames are ``animation_times(frames)``: t itself is each frame's value. It plays
+    ``interpolation_frames``: its figure, a frame drawn by ``draw_frame(t)``.
     """
     from matplotlib.animation import FuncAnimation
 
+    fig, draw_frame, times = interpolation_frames(pair, frames)
+    animation = FuncAnimation(fig, draw_frame, frames=times, interval=150)
+    plt.close(fig)
+    return animation
+
+
+def interpolation_frames(pair="half turn about z (180°)", frames=17):
+    """The animation's figure, drawn at its first t; ``draw_frame(t)``, which draws it at t; and its times.
+
+    Returns ``(figure, draw_frame, times)``, ``times`` being ``animation_times(frames)``.
+    """
     q0, q1 = INTERPOLATION_PRESETS[pair]
     fig = plt.figure(figsize=(10, 3.8))
     axes = [fig.add_subplot(1, 3, n + 1, projection="3d") for n in range(3)]
     triangles = aircraft_triangles()
 
-    def frame(t):
+    def draw_frame(t):
         current = _interpolants(q0, q1, t, True)
         for ax, name in zip(axes, ("lerp", "nlerp", "slerp")):
             ax.clear()
@@ -177,12 +193,10 @@ def animate_interpolation(pair="half turn about z (180°)", frames=17):
                 bare_3d(ax, f"{name}: t = {t:.2f}")
 
     times = animation_times(frames)
-    frame(times[0])
+    draw_frame(times[0])
     # one entry for the red, green and blue body axes of the nlerp and slerp panels, on the figure: ax.clear() keeps it
     body_legend(axes[1], legend_ax=fig, loc="lower center", fontsize=9)
-    animation = FuncAnimation(fig, frame, frames=times, interval=150)
-    plt.close(fig)
-    return animation
+    return fig, draw_frame, times
 
 
 #: numpy's transcendental functions, the dear part of an interpolation (a multiplication or an addition is cheap).

@@ -5,6 +5,7 @@ import functools
 import numpy as np
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
+from moving_artists import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 
 import quatedu as qe
@@ -361,15 +362,15 @@ def test_page_slerp_debug_names_nlerp(capsys):
 
 
 def test_the_lerp_panel_of_the_animation_gives_its_length_not_an_angle_it_is_not_drawn_at():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    animation = chapter.animate_interpolation(frames=3)
-    animation._func(0.5)  # the frame at t = 0.5 (a frame is its t), drawn by hand
-    animation._draw_was_started = True  # so matplotlib does not warn that it was never rendered
-    titles = [ax.get_title() for ax in animation._fig.axes]
+    figure, draw_frame, _ = chapter.interpolation_frames(frames=3)
+    draw_frame(0.5)  # the frame at t = 0.5 (a frame is its t)
+    titles = [ax.get_title() for ax in figure.axes]
     assert "|q| = 0.71" in titles[0] and "°" not in titles[0]
     assert titles[1:] == ["nlerp: t = 0.50", "slerp: t = 0.50"]  # no angles: where nlerp lags is predicted later
+
+
+def test_the_demo_moves_only_what_it_marked():
+    assert_show_moves_only_marked_artists(chapter.DEMOS["interpolation"])
 
 
 def test_the_red_lines_and_the_title_stand_at_t():
@@ -384,15 +385,17 @@ def test_the_red_lines_and_the_title_stand_at_t():
 
 
 def test_the_animation_has_a_frame_at_the_midpoint_the_text_discusses():
-    import matplotlib
-
-    matplotlib.use("Agg")
     for frames in (2, 5, 16, 17):
         assert 0.5 in chapter.animation_times(frames)
-    animation = chapter.animate_interpolation()
-    times = np.array(list(animation.new_frame_seq()))
-    animation._draw_was_started = True  # so matplotlib does not warn that it was never rendered
+    _, _, times = chapter.interpolation_frames()
     assert 0.5 in times and np.allclose(np.diff(times), 1 / 16)  # evenly spaced, through t = ½ exactly
+
+
+def test_the_animation_plays_the_frames_it_draws():
+    import re
+
+    page = chapter.animate_interpolation(frames=3).to_jshtml()  # what the chapter shows, rendered
+    assert len(re.findall(r"frames\[\d+\] = ", page)) == len(chapter.interpolation_frames(frames=3)[2]) == 3
 
 
 def test_the_body_axes_have_a_legend_entry_in_the_demo_and_the_animation():
@@ -403,9 +406,8 @@ def test_the_body_axes_have_a_legend_entry_in_the_demo_and_the_animation():
     assert BODY_AXES in labels and "nose tip, slerp" in labels
     for panel in figure.axes[1:]:  # the red line at t is in each 2-D panel's legend
         assert "this t" in [text.get_text() for text in panel.get_legend().get_texts()]
-    animation = chapter.animate_interpolation(frames=3)
-    animation._draw_was_started = True
-    assert [text.get_text() for legend in animation._fig.legends for text in legend.get_texts()] == [BODY_AXES, AIRCRAFT_FACES]
+    animation_figure, _, _ = chapter.interpolation_frames(frames=3)
+    assert [text.get_text() for legend in animation_figure.legends for text in legend.get_texts()] == [BODY_AXES, AIRCRAFT_FACES]
 
 
 def test_slerp_agrees_with_its_sine_and_power_forms_and_scipy_to_machine_precision_for_every_seed():
