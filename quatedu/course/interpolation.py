@@ -60,10 +60,10 @@ INTERPOLANT_COLOURS = {"lerp": "tab:gray", "nlerp": "tab:orange", "slerp": "tab:
 
 
 def _interpolants(q0, q1, t, shortest):
-    if shortest and algebra.dot(q0, q1) < 0:
-        q1 = -q1  # lerp has no shortest flag of its own: give it the same end as the others
+    # lerp has no shortest flag of its own: give it the end the others go to (−q1 when the short way flips q1)
+    end = interpolate.slerp(q0, q1, 1.0, shortest=shortest)
     return {
-        "lerp": interpolate.lerp(q0, q1, t),
+        "lerp": interpolate.lerp(q0, end, t),
         "nlerp": interpolate.nlerp(q0, q1, t, shortest=shortest),
         "slerp": interpolate.slerp(q0, q1, t, shortest=shortest),
     }
@@ -220,8 +220,8 @@ def draw_squad_speed(keys, samples_per_segment=200):
     """Angular speed through a sequence of keys: squad against piecewise slerp."""
     keys = np.asarray(keys, float)
     t = np.linspace(0, len(keys) - 1, samples_per_segment * (len(keys) - 1) + 1)
-    segment = np.minimum(np.floor(t).astype(int), len(keys) - 2)
-    piecewise = slerp(keys[segment], keys[segment + 1], t - segment)
+    segment, h = interpolate.key_segment(t, len(keys))
+    piecewise = slerp(keys[segment], keys[segment + 1], h)
     fig, ax = plt.subplots(figsize=(8, 3.8))
     for path, name, colour in ((piecewise, "piecewise slerp", "tab:blue"), (squad(keys, t), "squad", "tab:purple")):
         speed, middle = angular_speed(path, t)
