@@ -24,7 +24,7 @@ from ..statistics import (
     naive_mean,
     rotation_angle_density,
 )
-from .demo import Demo, panels, remove_all, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     TOLERANCE,
     X,
@@ -41,7 +41,15 @@ from .exercise import (
     say,
     turn,
 )
-from .kit import AXIS_COLOURS, BODY_AXES, bare_3d, draw_body, presenter_mode, show_animation  # noqa: F401  (re-exported for the chapter and its presenter page)
+from .kit import (  # noqa: F401  (re-exported for the chapter and its presenter page)
+    AXIS_COLOURS,
+    BODY_AXES,
+    bare_3d,
+    draw_body,
+    presenter_mode,
+    show_animation,
+    turn_body,
+)
 
 
 def _body_axes_entry():
@@ -142,8 +150,12 @@ def draw_twist_limit(yaw, pitch, roll, limit, figure=None):
 
 
 def twist_limit_picture(limit, figure=None):
-    """``draw_twist_limit``'s dial and its allowed range for one limit, drawn once; returns
-    ``show(yaw, pitch, roll)``, which draws the attitudes and the twists and returns the figure."""
+    """``draw_twist_limit``'s figure for one limit, drawn once; returns ``show(yaw, pitch, roll)``,
+    which turns the two attitudes, points the arm's axis and the twists and sets the titles, and
+    returns the figure.
+
+    (The live demo draws the attitudes, the arm's axis and the twists over the still picture.)
+    """
     fig, (ax, dial) = panels(figure, (10.5, 4.6), "3d", "polar")
     fig.subplots_adjust(wspace=0.3)
     allowed = np.linspace(-np.radians(limit), np.radians(limit), 60)
@@ -159,23 +171,28 @@ def twist_limit_picture(limit, figure=None):
                        plt.Line2D([], [], color="k", ls="--")],
               labels=["requested", "twist limited", f"its {axes_label}", "the arm's axis (nose)"],
               handler_map={tuple: HandlerTuple(ndivide=None)}, loc="upper left", fontsize="small")
-    moved = []
+    requested = moves(*draw_body(ax, rotation.IDENTITY, alpha=0.25))
+    allowed_body = draw_body(ax, rotation.IDENTITY)
+    moves(*allowed_body)
+    nose = moves(ax.plot([0, 0], [0, 0], [0, 0], color="k", ls="--", lw=1)[0])
+    title = moves(ax.title)
+    twist_requested = moves(dial.plot([0, 0], [0, 1], color="0.5", ls="--", lw=2, label="twist requested")[0])
+    twist_allowed = moves(dial.plot([0, 0], [0, 0.9], color="tab:red", lw=3, label="twist allowed")[0])
+    dial_title = moves(dial.title)
+    dial.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=2, fontsize="small")
 
     def show(yaw, pitch, roll):
-        remove_all(moved)
         q = from_euler([yaw, pitch, roll], "ZYX", degrees=True)
         limited, swing, angle = limit_twist(q, np.radians(limit))
         clamped = float(np.clip(angle, -np.radians(limit), np.radians(limit)))
-        moved.extend(draw_body(ax, q, alpha=0.25))
-        moved.extend(draw_body(ax, limited))
-        nose = rotation.rotate(swing, ARM_AXIS)
-        moved.extend(ax.plot(*np.transpose([[0, 0, 0], 1.1 * nose]), color="k", ls="--", lw=1))
-        ax.set_title(f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}° requested")
-        moved.extend(dial.plot([angle, angle], [0, 1], color="0.5", ls="--", lw=2, label="twist requested"))
-        moved.extend(dial.plot([clamped, clamped], [0, 0.9], color="tab:red", lw=3, label="twist allowed"))
-        dial.set_title(f"twist about the nose: requested {_signed_degrees(angle)},\n"
-                       f"allowed {_signed_degrees(clamped)} (limit ±{limit:.0f}°)")  # (the legend names, the title counts)
-        dial.legend(loc="upper center", bbox_to_anchor=(0.5, -0.06), ncol=2, fontsize="small")
+        turn_body([requested], q)
+        turn_body(allowed_body, limited)
+        nose.set_data_3d(*np.transpose([[0, 0, 0], 1.1 * rotation.rotate(swing, ARM_AXIS)]))
+        title.set_text(f"yaw {yaw:.0f}°, pitch {pitch:.0f}°, roll {roll:.0f}° requested")
+        twist_requested.set_xdata([angle, angle])
+        twist_allowed.set_xdata([clamped, clamped])
+        dial_title.set_text(f"twist about the nose: requested {_signed_degrees(angle)},\n"
+                            f"allowed {_signed_degrees(clamped)} (limit ±{limit:.0f}°)")  # (the legend names, the title counts)
         return fig
 
     return show
@@ -209,21 +226,29 @@ def target_direction(azimuth, elevation):
 
 def draw_shortest_arc(azimuth, elevation, figure=None):
     """The shortest turn taking the nose (+x) to a target direction, and the path the nose takes."""
-    target = target_direction(azimuth, elevation)
-    q = shortest_arc(NOSE, target)
-    axis, angle = rotation.to_axis_angle(q)
-    path = rotation.rotate(slerp(rotation.IDENTITY, q, np.linspace(0, 1, 40)[:, None]), NOSE)
+    return shortest_arc_picture(figure)(azimuth, elevation)
+
+
+def shortest_arc_picture(figure=None):
+    """``draw_shortest_arc``'s horizon, aircraft before the turn, view and legend, drawn once; returns
+    ``show(azimuth, elevation)``, which turns the aircraft, draws the target, the nose's path and the
+    axis of the turn, sets the title, and returns the figure.
+
+    (The live demo draws the turned aircraft, the target, the path and the axis over the still
+    picture: over the horizon too.)
+    """
     fig, ax = panels(figure, (6.4, 5.2), "3d")
     circle = np.linspace(0, 2 * np.pi, 90)
     ax.plot(np.cos(circle), np.sin(circle), 0 * circle, color="0.85", lw=1, label="the horizon (elevation 0°)")  # for depth
     draw_body(ax, rotation.IDENTITY, alpha=0.25)
-    draw_body(ax, q, axes_length=0.6)
-    ax.plot(*np.transpose([[0, 0, 0], 1.3 * target]), color="k", lw=2.5, marker="o", markevery=[1], label="target v")
-    ax.plot(*(1.05 * path).T, color="tab:purple", lw=2.5, label="path of the nose u")
-    ax.plot(*np.transpose([-1.2 * axis, 1.2 * axis]), color="tab:purple", ls=":", lw=1.5, label="axis of the turn")
-    opposite = np.isclose(angle, np.pi)
-    note = "\n(opposite: one of many half turns)" if opposite else ""
-    bare_3d(ax, f"shortest arc: {np.degrees(angle):.0f}° about ({axis[0]:+.2f}, {axis[1]:+.2f}, {axis[2]:+.2f}){note}", limit=1.3)
+    body = draw_body(ax, rotation.IDENTITY, axes_length=0.6)
+    moves(*body)
+    nowhere = np.zeros((3, 2))
+    target = moves(ax.plot(*nowhere, color="k", lw=2.5, marker="o", markevery=[1], label="target v")[0])
+    path = moves(ax.plot(*nowhere, color="tab:purple", lw=2.5, label="path of the nose u")[0])
+    axis_line = moves(ax.plot(*nowhere, color="tab:purple", ls=":", lw=1.5, label="axis of the turn")[0])
+    bare_3d(ax, "", limit=1.3)
+    title = moves(ax.title)
     ax.view_init(elev=30, azim=-50)
     handles, _ = ax.get_legend_handles_labels()
     axes_handle, axes_label = _body_axes_entry()
@@ -231,7 +256,20 @@ def draw_shortest_arc(azimuth, elevation, figure=None):
                                  (Patch(color="tab:orange"), Patch(color="tab:cyan")), axes_handle],
               labels=[h.get_label() for h in handles] + ["the aircraft before the turn", "after the turn", f"its {axes_label}"],
               handler_map={tuple: HandlerTuple(ndivide=None)}, loc="upper left", fontsize="small")
-    return fig
+
+    def show(azimuth, elevation):
+        v = target_direction(azimuth, elevation)
+        q = shortest_arc(NOSE, v)
+        axis, angle = rotation.to_axis_angle(q)
+        turn_body(body, q, axes_length=0.6)
+        target.set_data_3d(*np.transpose([[0, 0, 0], 1.3 * v]))
+        path.set_data_3d(*(1.05 * rotation.rotate(slerp(rotation.IDENTITY, q, np.linspace(0, 1, 40)), NOSE)).T)
+        axis_line.set_data_3d(*np.transpose([-1.2 * axis, 1.2 * axis]))
+        note = "\n(opposite: one of many half turns)" if np.isclose(angle, np.pi) else ""
+        title.set_text(f"shortest arc: {np.degrees(angle):.0f}° about ({axis[0]:+.2f}, {axis[1]:+.2f}, {axis[2]:+.2f}){note}")
+        return fig
+
+    return show
 
 
 def _shortest_arc_controls():
@@ -763,7 +801,7 @@ def check_shortest_arc_by_hand(function):
 
 DEMOS = {
     "twist_limit": Demo(draw_twist_limit, _twist_limit_controls, twist_limit_picture, moving=("yaw", "pitch", "roll")),
-    "shortest_arc": Demo(draw_shortest_arc, _shortest_arc_controls),
+    "shortest_arc": Demo(draw_shortest_arc, _shortest_arc_controls, shortest_arc_picture, moving=("azimuth", "elevation")),
 }
 
 
