@@ -7,7 +7,7 @@ from matplotlib.collections import LineCollection
 from .. import algebra, rotation
 from ..camera import Camera
 from ..euler import from_euler
-from .demo import Demo, panels, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     TOLERANCE,
     X,
@@ -57,22 +57,41 @@ def fly_through_camera(yaw, pitch, roll, forward):
 
 def draw_fly_through(yaw, pitch, roll, forward, figure=None):
     """What the camera sees (left) and a map from above (right), for the fly-through demo."""
-    camera = fly_through_camera(yaw, pitch, roll, forward)
+    return fly_through_picture(figure)(yaw, pitch, roll, forward)
+
+
+def fly_through_picture(figure=None):
+    """``draw_fly_through``'s axes, titles and the scene from above, drawn once; returns
+    ``show(yaw, pitch, roll, forward)``, which redraws the camera's view, moves the camera, its
+    line of sight and their labels on the map, and returns the figure."""
     fig, (sight, above) = panels(figure, (11, 4.8), None, None)
-    sight.add_collection(LineCollection(camera.project_segments(SCENE_SEGMENTS), color="tab:blue", lw=1))  # (one artist: quick)
+    view = moves(sight.add_collection(LineCollection([], color="tab:blue", lw=1)))  # (one artist: quick)
     sight.set(xlim=(-1, 1), ylim=(-0.75, 0.75), aspect="equal", xticks=[], yticks=[], title="the camera's view")
     above.add_collection(LineCollection(SCENE_SEGMENTS[..., [0, 2]], color="0.75", lw=0.8))  # the scene seen from above: x, z
-    x, _, z = camera.position
-    f = camera.forward
-    above.plot([x], [z], "o", color="tab:red")
-    above.annotate("", xy=(x + 2 * f[0], z + 2 * f[2]), xytext=(x, z), arrowprops=dict(arrowstyle="->", color="tab:red", lw=2, shrinkA=0, shrinkB=0))
+    position = moves(above.plot([0], [0], "o", color="tab:red")[0])
+    sight_line = moves(above.annotate("", xy=(0, 0), xytext=(0, 0),
+                                      arrowprops=dict(arrowstyle="->", color="tab:red", lw=2, shrinkA=0, shrinkB=0)))
     # labelled where they are (two texts: less to redraw than a legend), the camera's behind it, the sight's past the tip
-    along = np.array([f[0], f[2]]) / max(np.hypot(f[0], f[2]), 1e-9)
-    behind, ahead = np.array([x, z]) - 0.8 * along, np.array([x, z]) + 2.4 * along
-    above.text(*behind, "camera", color="tab:red", ha="left" if along[0] < 0 else "right", va="center", fontsize=9, clip_on=True)
-    above.text(*ahead, "line of sight", color="tab:red", ha="left" if along[0] >= 0 else "right", va="center", fontsize=9, clip_on=True)
+    camera_label = moves(above.text(0, 0, "camera", color="tab:red", va="center", fontsize=9, clip_on=True))
+    sight_label = moves(above.text(0, 0, "line of sight", color="tab:red", va="center", fontsize=9, clip_on=True))
     above.set(xlim=(-8, 8), ylim=(10, -10), aspect="equal", xlabel="x", ylabel="z", title="the scene from above (y up, toward you)")
-    return fig
+
+    def show(yaw, pitch, roll, forward):
+        camera = fly_through_camera(yaw, pitch, roll, forward)
+        view.set_segments(camera.project_segments(SCENE_SEGMENTS))
+        x, _, z = camera.position
+        f = camera.forward
+        position.set_data([x], [z])
+        sight_line.xy = (x + 2 * f[0], z + 2 * f[2])  # the arrow's tip; its tail is the annotation's (empty) text
+        sight_line.set_position((x, z))
+        along = np.array([f[0], f[2]]) / max(np.hypot(f[0], f[2]), 1e-9)
+        camera_label.set_position(np.array([x, z]) - 0.8 * along)
+        camera_label.set_horizontalalignment("left" if along[0] < 0 else "right")
+        sight_label.set_position(np.array([x, z]) + 2.4 * along)
+        sight_label.set_horizontalalignment("left" if along[0] >= 0 else "right")
+        return fig
+
+    return show
 
 
 def draw_euler_versus_quaternion_camera(yaw_change, figure=None):
@@ -81,28 +100,55 @@ def draw_euler_versus_quaternion_camera(yaw_change, figure=None):
     The Euler camera composes yaw about the world's up with pitch about its own right;
     at pitch 90° its yaw spins the view about the line of sight (a roll).
     """
+    return camera_yaw_picture(figure)(yaw_change)
+
+
+#: The camera's three axes as ``draw_euler_versus_quaternion_camera`` draws them: name, colour.
+CAMERA_AXES = (("forward", "tab:red"), ("up", "tab:green"), ("right", "tab:blue"))
+
+
+def camera_yaw_picture(figure=None):
+    """``draw_euler_versus_quaternion_camera``'s two panels and their titles, drawn once; returns
+    ``show(yaw_change)``, which turns both cameras' axes (each an arrow, or a dot or a cross where it
+    points at the viewer or away, with its label) and sets the figure's title, and returns the figure."""
     fig, axes = panels(figure, (10, 4.2), None, None)
-    straight_up = np.deg2rad(90)
-    euler = Camera(orientation=algebra.multiply(rotation.from_axis_angle([0, 1, 0], np.deg2rad(yaw_change)),
-                                                rotation.from_axis_angle([1, 0, 0], straight_up)))
-    quaternion = Camera().pitch(straight_up).yaw(np.deg2rad(yaw_change))
-    for ax, camera, title in ((axes[0], euler, "Euler camera: yaw about the world's up"),
-                              (axes[1], quaternion, "quaternion camera: yaw about its own up")):
-        for name, vector, colour in (("forward", camera.forward, "tab:red"), ("up", camera.up, "tab:green"), ("right", camera.right, "tab:blue")):
+    drawn = []  # per panel, per camera axis: its arrow, its dot, its label
+    for ax, title in zip(axes, ("Euler camera: yaw about the world's up", "quaternion camera: yaw about its own up")):
+        for _, colour in CAMERA_AXES:
+            arrow = ax.annotate("", xy=(0, 0), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color=colour, lw=2, shrinkA=0, shrinkB=0))
+            dot = ax.plot([0], [0], "o", color=colour, ms=9, mew=2)[0]
+            label = ax.text(0, 0, "", color=colour, fontsize=9)
+            moves(arrow, dot, label)
+            drawn.append((arrow, dot, label))
+        ax.set(xlim=(-2.2, 2.2), ylim=(-1.8, 1.8), aspect="equal", xticks=[], yticks=[], title=title)  # (room for the labels)
+    title = moves(fig.suptitle(""))
+
+    def show(yaw_change):
+        straight_up = np.deg2rad(90)
+        euler = Camera(orientation=algebra.multiply(rotation.from_axis_angle([0, 1, 0], np.deg2rad(yaw_change)),
+                                                    rotation.from_axis_angle([1, 0, 0], straight_up)))
+        quaternion = Camera().pitch(straight_up).yaw(np.deg2rad(yaw_change))
+        vectors = [vector for camera in (euler, quaternion) for vector in (camera.forward, camera.up, camera.right)]
+        for (arrow, dot, label), vector, (name, _) in zip(drawn, vectors, CAMERA_AXES * 2):
             across, up_page = vector[0], -vector[2]
-            label = f"{name}\n(y = {round(vector[1], 2) + 0.0:+.2f})".replace("-", "−")
-            if np.hypot(across, up_page) < 0.05:  # pointing at the viewer (or away): a dot (a cross), its label beside
-                ax.plot([0], [0], "o" if vector[1] > 0 else "x", color=colour, ms=9, mew=2)
-                ax.text(0.12, 0.0, label + (",\ntoward you" if vector[1] > 0 else ",\naway"),
-                        color=colour, ha="left", va="center", fontsize=9, clip_on=True)
+            text = f"{name}\n(y = {round(vector[1], 2) + 0.0:+.2f})".replace("-", "−")
+            at_the_viewer = np.hypot(across, up_page) < 0.05  # pointing at the viewer (or away): a dot (a cross), its label beside
+            arrow.set_visible(not at_the_viewer)
+            dot.set_visible(at_the_viewer)
+            if at_the_viewer:
+                dot.set_marker("o" if vector[1] > 0 else "x")
+                label.set_text(text + (",\ntoward you" if vector[1] > 0 else ",\naway"))
+                label.set(position=(0.12, 0.0), ha="left", va="center", clip_on=True)
                 continue
-            ax.annotate("", xy=(across, up_page), xytext=(0, 0), arrowprops=dict(arrowstyle="->", color=colour, lw=2, shrinkA=0, shrinkB=0))
+            arrow.xy = (across, up_page)  # the arrow's tip; its tail, the annotation's (empty) text, stays at 0
             ha = "left" if across > 0.1 else "right" if across < -0.1 else "center"
             va = "center" if ha != "center" else "bottom" if up_page > 0 else "top"
-            ax.text(1.25 * across, 1.25 * up_page, label, color=colour, ha=ha, va=va, fontsize=9)
-        ax.set(xlim=(-2.2, 2.2), ylim=(-1.8, 1.8), aspect="equal", xticks=[], yticks=[], title=title)  # (room for the labels)
-    fig.suptitle(f"looking straight up, then yaw {yaw_change:.0f}°".replace("-", "−") + " (seen from above: x right, −z up the page)")
-    return fig
+            label.set_text(text)
+            label.set(position=(1.25 * across, 1.25 * up_page), ha=ha, va=va, clip_on=False)
+        title.set_text(f"looking straight up, then yaw {yaw_change:.0f}°".replace("-", "−") + " (seen from above: x right, −z up the page)")
+        return fig
+
+    return show
 
 
 def _fly_through_controls():
@@ -639,8 +685,8 @@ def check_tutorial_world_space_roll(function):
 
 
 DEMOS = {
-    "fly_through": Demo(draw_fly_through, _fly_through_controls),
-    "camera_yaw": Demo(draw_euler_versus_quaternion_camera, _camera_yaw_controls),
+    "fly_through": Demo(draw_fly_through, _fly_through_controls, fly_through_picture, moving=("yaw", "pitch", "roll", "forward")),
+    "camera_yaw": Demo(draw_euler_versus_quaternion_camera, _camera_yaw_controls, camera_yaw_picture, moving=("yaw_change",)),
 }
 
 

@@ -3,6 +3,7 @@
 import numpy as np
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
+from moving_artists import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import RigidTransform, Rotation
 
 import quatedu as qe
@@ -858,6 +859,11 @@ def test_the_camera_checkers_accept_what_the_text_allows(capsys):
     capsys.readouterr()
 
 
+def test_the_demos_move_only_what_they_marked():
+    for name in ("fly_through", "camera_yaw"):
+        assert_show_moves_only_marked_artists(chapter.DEMOS[name])
+
+
 def test_camera_yaw_arrows_run_from_the_origin_to_each_vector_on_the_page():
     """Each arrow of the yaw demo starts at the origin and ends at its vector's tip (x across, −z up
     the page): not short of either end, so the three meet where they start."""
@@ -868,7 +874,7 @@ def test_camera_yaw_arrows_run_from_the_origin_to_each_vector_on_the_page():
     figure = chapter.draw_euler_versus_quaternion_camera(yaw_change)
     quaternion_camera = qe.Camera().pitch(np.deg2rad(90)).yaw(np.deg2rad(yaw_change))
     ax = figure.axes[1]
-    arrows = [child for child in ax.get_children() if isinstance(child, Annotation)]
+    arrows = [child for child in ax.get_children() if isinstance(child, Annotation) and child.get_visible()]
     tips = sorted(tuple(np.round(arrow.xy, 9)) for arrow in arrows)
     expected = [(v[0], -v[2]) for v in (quaternion_camera.forward, quaternion_camera.up, quaternion_camera.right)]
     expected = sorted(tuple(np.round(tip, 9)) for tip in expected if np.hypot(*tip) >= 0.05)
