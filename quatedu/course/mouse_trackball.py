@@ -55,6 +55,13 @@ def trackball_view(ax):
     return show
 
 
+def loop_path(loop_size=60):
+    """The mouse path of a closed square loop of ``loop_size`` pixels on a ball centred at (200, 200):
+    from the centre through 20 points along each side and back to the centre, shape (80, 2)."""
+    corners = [(200, 200), (200 + loop_size, 200), (200 + loop_size, 200 + loop_size), (200, 200 + loop_size), (200, 200)]
+    return np.concatenate([np.linspace(a, b, 20) for a, b in zip(corners[:-1], corners[1:])])
+
+
 @functools.lru_cache(maxsize=16)
 def mouse_loop(kind, loop_size=60):
     """The mouse path of a closed square loop of ``loop_size`` pixels, and the rotation it leaves.
@@ -63,8 +70,7 @@ def mouse_loop(kind, loop_size=60):
     through 20 points along each side and released back at the centre.
     """
     ball = TRACKBALLS[kind]((200, 200), 100)
-    corners = [(200, 200), (200 + loop_size, 200), (200 + loop_size, 200 + loop_size), (200, 200 + loop_size), (200, 200)]
-    path = np.concatenate([np.linspace(a, b, 20) for a, b in zip(corners[:-1], corners[1:])])
+    path = loop_path(loop_size)
     ball.push(path[0])
     for point in path[1:]:
         ball.move(point)
@@ -79,21 +85,35 @@ def draw_mouse_loop(kind, loop_size=60, figure=None):
     ``kind`` names one of ``quatedu.widgets.TRACKBALLS``; the loop starts and ends at the
     centre of a ball of radius 100 pixels.
     """
-    path, turned = mouse_loop(kind, loop_size)
-    left_over = np.degrees(float(rotation.to_axis_angle(turned)[1]))
+    return mouse_loop_picture(loop_size, figure)(kind)
+
+
+def mouse_loop_picture(loop_size=60, figure=None):
+    """``draw_mouse_loop``'s mouse path and trackball view, drawn once for a loop of ``loop_size``
+    pixels; returns ``show(kind)``, which turns the aircraft by what that trackball's loop left and
+    says by how much in the view's title, and returns the figure."""
+    path = loop_path(loop_size)
     fig, (loop_ax, body) = panels(figure, (9, 4.2), None, "3d")
     rim = np.linspace(0, 2 * np.pi, 100)
     loop_ax.plot(200 + 100 * np.cos(rim), 200 + 100 * np.sin(rim), "--", color="0.6", lw=1)
     loop_ax.plot(path[:, 0], path[:, 1], "-o", ms=2)
     loop_ax.plot(*path[0], "*", color="tab:red", ms=12, zorder=3)
-    # labelled where they are, not in a legend: two texts are less to draw on every redraw than a legend's box
+    # labelled where they are, not in a legend: two texts are less to draw than a legend's box
     loop_ax.text(200 - 71, 200 - 71, "the ball", color="0.4", ha="right", va="bottom", fontsize=9)
     loop_ax.text(195, 195, "start and end", color="tab:red", ha="right", va="bottom", fontsize=9)
     loop_ax.text(*path[len(path) // 2] + (4, 4), "the mouse's path", color="tab:blue", ha="left", va="top", fontsize=9)
     loop_ax.set(xlim=(90, 330), ylim=(330, 90), aspect="equal", title="the mouse goes round and back", xlabel="x (px)", ylabel="y (px, down)")
-    draw_trackball_view(body, turned)
-    body.set_title(f"{kind}:\nturned by {left_over:.2f}° at the end")
-    return fig
+    turn = trackball_view(body)
+    title = moves(body.title)
+
+    def show(kind):
+        _, turned = mouse_loop(kind, loop_size)
+        left_over = np.degrees(float(rotation.to_axis_angle(turned)[1]))
+        turn(turned)
+        title.set_text(f"{kind}:\nturned by {left_over:.2f}° at the end")
+        return fig
+
+    return show
 
 
 def _mouse_loop_controls():
@@ -707,7 +727,7 @@ def step_angles_picture():
     return Image(data=buffer.getvalue(), format="png")
 
 
-DEMOS = {"mouse_loop": Demo(draw_mouse_loop, _mouse_loop_controls)}
+DEMOS = {"mouse_loop": Demo(draw_mouse_loop, _mouse_loop_controls, mouse_loop_picture, moving=("kind",))}
 
 
 def mouse_loop_demo():
