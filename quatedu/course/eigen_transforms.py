@@ -1,10 +1,12 @@
 """Chapter 13, Eigen-style transforms: composition order on the letter F, and normals."""
 
+import functools
+
 import matplotlib.pyplot as plt
 import numpy as np
 
 from ..transforms import AngleAxis, Rotation2D, Scaling, Transform, Translation
-from .demo import Demo, panels, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     as_array,
     calls,
@@ -35,18 +37,56 @@ def draw_composition(order, angle_degrees, move_x, scale_x, figure=None):
 
     T moves by (move_x, 0), R turns by angle_degrees, S stretches x by scale_x.
     """
-    transform = composed(order, angle_degrees, move_x, scale_x)
-    moved = transform.apply(LETTER_F)
+    return composition_picture(order, figure)(angle_degrees, move_x, scale_x)
+
+
+#: The composition demo's sliders: each one's (least, greatest) value.
+COMPOSITION_RANGES = {"angle_degrees": (-180.0, 180.0), "move_x": (-2.0, 2.0), "scale_x": (0.25, 3.0)}
+
+
+@functools.lru_cache(maxsize=len(COMPOSITION_ORDERS))
+def composition_limits(order):
+    """The composition demo's (x, y) half-widths for ``order``: the F stays inside at every value of
+    the sliders, with a margin of a tenth. Fixed for an order, so that the picture keeps its axes
+    while the sliders move (and the same shape for every order: an F made larger shows as larger).
+
+    Each coordinate of a point of the F after the product is c + a cos θ + b sin θ (R turns by θ
+    once, T and S do not depend on it), so over the slider's whole turn its greatest size is
+    |c| + √(a² + b²), read from θ = 0°, 90° and 180°; a move and a stretch carry the point along
+    a line, so its farthest place is at one end of their ranges.
+    """
+    reach = np.zeros(2)
+    for move_x in COMPOSITION_RANGES["move_x"]:
+        for scale_x in COMPOSITION_RANGES["scale_x"]:
+            at_0, at_90, at_180 = (composed(order, angle, move_x, scale_x).apply(LETTER_F) for angle in (0.0, 90.0, 180.0))
+            middle = (at_0 + at_180) / 2
+            reach = np.maximum(reach, (np.abs(middle) + np.hypot(at_0 - middle, at_90 - middle)).max(axis=0))
+    # the 4 × 3.5 box of old, grown as a whole until it holds the F (the axes keep their shape for every order)
+    grown = max(1.0, 1.1 * float(reach[0]) / 4.0, 1.1 * float(reach[1]) / 3.5)
+    return 4.0 * grown, 3.5 * grown
+
+
+def composition_picture(order, figure=None):
+    """``draw_composition``'s F before, origin, limits, title and legend for one order, drawn once;
+    returns ``show(angle_degrees, move_x, scale_x)``, which moves the F after and returns the figure.
+
+    (The live demo draws the F after over the still picture: over the legend too, where it passes.)
+    """
     fig, ax = panels(figure, (6, 5), None)
     ax.fill(*LETTER_F.T, color="0.8", label="before")
-    ax.fill(*moved.T, color="tab:blue", alpha=0.8, label=f"after {' · '.join(order.split())}")
+    (after,) = ax.fill(*LETTER_F.T, color="tab:blue", alpha=0.8, label=f"after {' · '.join(order.split())}")
+    moves(after)
     ax.plot(0, 0, "k+", ms=12, label="origin")
-    x_limit = max(4.0, 1.1 * float(np.abs(moved[:, 0]).max()))  # the F stays inside at every slider's extreme
-    y_limit = max(3.5, 1.1 * float(np.abs(moved[:, 1]).max()))
+    x_limit, y_limit = composition_limits(order)
     ax.set(xlim=(-x_limit, x_limit), ylim=(-y_limit, y_limit), aspect="equal",
            title=f"{' · '.join(order.split())}: {order.split()[-1]} acts first")
-    ax.legend(loc="best")
-    return fig
+    ax.legend(loc="upper left")
+
+    def show(angle_degrees, move_x, scale_x):
+        after.set_xy(composed(order, angle_degrees, move_x, scale_x).apply(LETTER_F))
+        return fig
+
+    return show
 
 
 def draw_normals(scale_x=3.0, scale_y=1.0, turn_degrees=20.0):
@@ -79,9 +119,9 @@ def _composition_controls():
 
     return {
         "order": ipywidgets.Dropdown(options=list(COMPOSITION_ORDERS), value="T R S", description="order"),
-        "angle_degrees": slider(60.0, -180.0, 180.0, 5.0, "R: turn (°)"),
-        "move_x": slider(1.5, -2.0, 2.0, 0.1, "T: move x"),
-        "scale_x": slider(2.0, 0.25, 3.0, 0.05, "S: stretch x"),
+        "angle_degrees": slider(60.0, *COMPOSITION_RANGES["angle_degrees"], 5.0, "R: turn (°)"),
+        "move_x": slider(1.5, *COMPOSITION_RANGES["move_x"], 0.1, "T: move x"),
+        "scale_x": slider(2.0, *COMPOSITION_RANGES["scale_x"], 0.05, "S: stretch x"),
     }
 
 
@@ -375,7 +415,8 @@ def check_data_index(function):
     return check_function(function, _data_index, DATA_INDEX_CASES, DATA_INDEX_MISTAKES, what="data_index_3")
 
 
-DEMOS = {"composition": Demo(draw_composition, _composition_controls)}
+DEMOS = {"composition": Demo(draw_composition, _composition_controls, composition_picture,
+                             moving=("angle_degrees", "move_x", "scale_x"))}
 
 
 def composition_demo():

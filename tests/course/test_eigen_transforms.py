@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import chapter_laws, refusal_laws
+from moving_artists import assert_show_moves_only_marked_artists
 
 from quatedu.course import eigen_transforms as chapter
 from quatedu.transforms import AngleAxis, Rotation2D, Scaling, Transform, Translation
@@ -578,3 +579,26 @@ def test_operation_counts_match_the_chapter_and_the_formulas_are_right():
     assert np.allclose(chapter.hamilton_product(p, q), qe.multiply(p, q))
     A, B = rng.normal(size=(2, 3, 3))
     assert np.allclose(chapter.matrix_product(A, B), A @ B)
+
+
+def test_the_composition_demo_moves_only_what_it_marked():
+    assert_show_moves_only_marked_artists(chapter.DEMOS["composition"])
+
+
+@pytest.mark.parametrize("order", chapter.COMPOSITION_ORDERS)
+def test_the_f_stays_inside_the_composition_picture_at_every_slider_value(order):
+    """The picture's limits are fixed for an order: the F after stays inside them (by at least the
+    tenth the limits allow) at the sliders' extremes and at random values, and fills them where it reaches farthest."""
+    from quatedu.course.kit import LETTER_F
+
+    x_limit, y_limit = chapter.composition_limits(order)
+    ranges = chapter.COMPOSITION_RANGES
+    rng = np.random.default_rng(13)
+    values = [(a, m, s) for a in np.arange(-180.0, 181.0, 5.0) for m in ranges["move_x"] for s in ranges["scale_x"]]
+    values += [tuple(rng.uniform(*ranges[name]) for name in ("angle_degrees", "move_x", "scale_x")) for _ in range(200)]
+    reach = np.max([np.abs(chapter.composed(order, *value).apply(LETTER_F)).max(axis=0) for value in values], axis=0)
+    assert np.all(1.1 * reach <= np.array([x_limit, y_limit]) + 1e-9)
+    assert np.isclose(x_limit / y_limit, 4 / 3.5)  # the same shape for every order
+    assert max(1.1 * reach[0] / x_limit, 1.1 * reach[1] / y_limit) > 0.995 or (x_limit, y_limit) == (4.0, 3.5)  # no larger than it needs
+    figure = chapter.draw_composition(order, 0.0, 0.0, 1.0)
+    assert figure.axes[0].get_xlim() == (-x_limit, x_limit) and figure.axes[0].get_ylim() == (-y_limit, y_limit)
