@@ -6,7 +6,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from .. import algebra, dual_quaternion, interpolate, rotation, skinning
-from .demo import Demo, panels, slider
+from .demo import Demo, moves, panels, slider
 from .exercise import (
     X,
     Z,
@@ -80,28 +80,44 @@ def _view(elevation=VIEW_ELEVATION, azimuth=VIEW_AZIMUTH):
     return right, np.cross(towards_eye, right), towards_eye
 
 
-def _draw_skin(ax, vertices, view):
-    """The skin as flat quads, projected by hand and drawn far to near (a painter's 3-D view on 2-D axes:
-    a 3-D axes costs more to build than the whole arm to draw), with the joint ring on top."""
-    from matplotlib.collections import PolyCollection
-
+def _skin_on_screen(vertices, view):
+    """The skin's quads projected by hand, far first, their colours in that order, and the joint ring's points."""
     right, up, towards_eye = view
     screen = np.stack([vertices @ right, vertices @ up], -1)
     order = np.argsort((vertices @ towards_eye)[ARM_QUADS].mean(axis=1))  # far first
-    ax.add_collection(PolyCollection(screen[ARM_QUADS[order]], facecolors=_FACE_COLOURS[order], edgecolors="0.3", linewidths=0.3))
-    ring = screen[np.r_[_JOINT_RING, _JOINT_RING[:1]]]
-    ax.plot(*ring.T, color=JOINT_COLOUR, lw=2.5, marker="o", markersize=3.5)  # on top of the skin; the dots still show when the ring collapses
+    return screen[ARM_QUADS[order]], _FACE_COLOURS[order], screen[np.r_[_JOINT_RING, _JOINT_RING[:1]]]
 
 
-def _draw_arm_into(ax, vertices, title):
-    """The straight arm's skin in the chapter's view, framed on the arm at rest."""
+def _draw_skin(ax, vertices, view):
+    """The skin as flat quads, projected by hand and drawn far to near (a painter's 3-D view on 2-D axes:
+    a 3-D axes costs more to build than the whole arm to draw), with the joint ring on top. Returns the
+    skin and the ring, which ``_move_skin`` moves."""
+    from matplotlib.collections import PolyCollection
+
+    quads, colours, ring = _skin_on_screen(vertices, view)
+    skin = ax.add_collection(PolyCollection(quads, facecolors=colours, edgecolors="0.3", linewidths=0.3))
+    (ring_line,) = ax.plot(*ring.T, color=JOINT_COLOUR, lw=2.5, marker="o", markersize=3.5)  # on top of the skin; the dots still show when the ring collapses
+    return skin, ring_line
+
+
+def _move_skin(drawn, vertices, view):
+    """Move the skin and the ring ``_draw_skin`` drew to ``vertices``, the quads again far to near."""
+    skin, ring_line = drawn
+    quads, colours, ring = _skin_on_screen(vertices, view)
+    skin.set_verts(quads)
+    skin.set_facecolor(colours)
+    ring_line.set_data(*ring.T)
+
+
+def _arm_picture(ax):
+    """The straight arm's skin in the chapter's view, framed on the arm at rest; returns what ``_move_skin`` moves."""
     right, up, _ = _view()
-    _draw_skin(ax, vertices, _view())
+    drawn = _draw_skin(ax, ARM_POINTS, _view())
     frame = np.array([[0, y, z] for y in (-1, 1) for z in (-1, 1)] + [[2, y, z] for y in (-1, 1) for z in (-1, 1)]) * [1, 0.3, 0.3]
     corners = np.stack([frame @ right, frame @ up], -1)
     ax.set(xlim=(corners[:, 0].min(), corners[:, 0].max()), ylim=(corners[:, 1].min(), corners[:, 1].max()), aspect="equal")
-    ax.set_title(title)
     ax.set_axis_off()
+    return drawn
 
 
 _LEGEND = [
@@ -111,14 +127,25 @@ _LEGEND = [
 ]
 
 
-def _draw_skinning_into(fig, axes, twist_degrees):
-    lbs, dqs = skinned_arm(twist_degrees)
-    for ax, vertices, name in zip(axes, (lbs, dqs), ("linear blend (LBS)", "dual quaternion (DQS)")):
-        _draw_arm_into(ax, vertices, f"{name}, twist {twist_degrees:.0f}°\njoint keeps {joint_radius_kept(vertices):.0%} of its radius")
+def _skinning_into(fig, axes):
+    """The two arms, their frames and the legend drawn into ``fig``'s two ``axes``; returns
+    ``show(twist_degrees)``, which twists both skins and states each joint's radius in its title."""
+    arms = [_arm_picture(ax) for ax in axes]
+    titles = [ax.title for ax in axes]
+    for drawn, title in zip(arms, titles):
+        moves(*drawn, title)
     for legend in list(fig.legends):  # a redraw's figure keeps the last call's legend
         legend.remove()
     fig.legend(handles=_LEGEND, loc="lower center", ncol=3, fontsize=10)
     fig.subplots_adjust(left=0.01, right=0.99, bottom=0.12, top=0.85, wspace=0.05)
+
+    def show(twist_degrees):
+        for drawn, title, vertices, name in zip(arms, titles, skinned_arm(twist_degrees), ("linear blend (LBS)", "dual quaternion (DQS)")):
+            _move_skin(drawn, vertices, _view())
+            title.set_text(f"{name}, twist {twist_degrees:.0f}°\njoint keeps {joint_radius_kept(vertices):.0%} of its radius")
+        return fig
+
+    return show
 
 
 def draw_skinning(twist_degrees, figure=None):
@@ -128,9 +155,14 @@ def draw_skinning(twist_degrees, figure=None):
     the joint ring, where both bones weigh ½. LBS pinches it to |cos(φ/2)| of its radius
     (the candy wrapper); DQS keeps it.
     """
+    return skinning_picture(figure)(twist_degrees)
+
+
+def skinning_picture(figure=None):
+    """``draw_skinning``'s two panels, frames and legend, drawn once; returns ``show(twist_degrees)``,
+    which twists both skins, sets the titles, and returns the figure."""
     fig, axes = panels(figure, (9, 3.2), None, None)
-    _draw_skinning_into(fig, axes, twist_degrees)
-    return fig
+    return _skinning_into(fig, axes)
 
 
 def animate_twist(largest_degrees=180, frames=7):
@@ -138,10 +170,10 @@ def animate_twist(largest_degrees=180, frames=7):
     from matplotlib.animation import FuncAnimation
 
     fig = plt.figure(figsize=(9, 3.3))
+    show = _skinning_into(fig, fig.subplots(1, 2))
 
     def frame(n):
-        fig.clear()
-        _draw_skinning_into(fig, fig.subplots(1, 2), largest_degrees * n / (frames - 1))
+        show(largest_degrees * n / (frames - 1))
 
     animation = FuncAnimation(fig, frame, frames=frames, interval=400)
     plt.close(fig)  # shown through the animation only
@@ -727,7 +759,7 @@ def check_blend_two(function):
     )  # fmt: skip
 
 
-DEMOS = {"skinning": Demo(draw_skinning, _skinning_controls)}
+DEMOS = {"skinning": Demo(draw_skinning, _skinning_controls, skinning_picture, moving=("twist_degrees",))}
 
 
 def skinning_demo():
