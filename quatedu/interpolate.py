@@ -214,25 +214,11 @@ def squad(keys, t):
     t = check_angles(t, "t")
     if np.any((t < 0) | (t > len(keys) - 1)):
         raise ValueError(f"t must lie in [0, {len(keys) - 1}] for {len(keys)} keys")
-    segment, h = key_segment(t, len(keys))
+    segment = np.minimum(np.floor(t).astype(int), len(keys) - 2)
+    h = t - segment.astype(t.dtype)
     along_keys = slerp(keys[segment], keys[segment + 1], h, shortest=False)
     along_points = slerp(points[segment], points[segment + 1], h, shortest=False)
     return slerp(along_keys, along_points, 2 * h * (1 - h), shortest=False)
-
-
-def key_segment(t, count):
-    """Where t falls among ``count`` keys at t = 0, 1, …, count − 1: the segment i (t in [i, i + 1])
-    and the local parameter h = t − i, as squad and piecewise slerp use them.
-
-    The last key, t = count − 1, is the end of the last segment (h = 1), not a segment of its own.
-    ``t`` is numbers (an array or a scalar), not checked here: the caller has checked its range.
-
-    >>> key_segment(np.array([0.0, 0.5, 1.25, 2.0]), 3)     # three keys, two segments
-    (array([0, 0, 1, 1]), array([0.  , 0.5 , 0.25, 1.  ]))
-    """
-    t = np.asarray(t, float)
-    segment = np.minimum(np.floor(t).astype(int), count - 2)
-    return segment, t - segment
 
 
 @validated(path=NONZERO_QUATERNION, t=SCALAR, blocks=False)

@@ -219,9 +219,11 @@ def transcendental_lines(function):
 def draw_squad_speed(keys, samples_per_segment=200):
     """Angular speed through a sequence of keys: squad against piecewise slerp."""
     keys = np.asarray(keys, float)
-    t = np.linspace(0, len(keys) - 1, samples_per_segment * (len(keys) - 1) + 1)
-    segment, h = interpolate.key_segment(t, len(keys))
-    piecewise = slerp(keys[segment], keys[segment + 1], h)
+    segments = range(len(keys) - 1)
+    # segment i runs over t = i + h, h from 0 to 1, and stops where the next starts (the last one at its end)
+    h = [np.linspace(0, 1, samples_per_segment + 1)[: None if i == segments[-1] else -1] for i in segments]
+    t = np.concatenate([i + h[i] for i in segments])
+    piecewise = np.concatenate([slerp(keys[i], keys[i + 1], h[i]) for i in segments])  # slerp from key to key
     fig, ax = plt.subplots(figsize=(8, 3.8))
     for path, name, colour in ((piecewise, "piecewise slerp", "tab:blue"), (squad(keys, t), "squad", "tab:purple")):
         speed, middle = angular_speed(path, t)

@@ -163,13 +163,6 @@ def test_squad_angular_velocity_is_continuous_at_keys_unlike_piecewise_slerp():
         assert np.linalg.norm(jump[0] - jump[2]) > 0.1
 
 
-def test_key_segment_puts_each_t_in_its_segment_and_the_last_key_at_the_end_of_the_last():
-    t = np.array([0.0, 0.3, 1.0, 2.7, 3.0])
-    segment, h = qe.interpolate.key_segment(t, 4)
-    assert segment.tolist() == [0, 0, 1, 2, 2] and np.allclose(h, [0, 0.3, 0, 0.7, 1])
-    assert np.array_equal(segment + h, t)  # (t is i + h exactly)
-
-
 def test_squad_with_two_keys_is_slerp():
     keys = qe.from_axis_angle([[0, 0, 1], [1, 0, 0]], [0.3, 1.2])
     t = np.linspace(0, 1, 9)
