@@ -167,9 +167,14 @@ def to_rotation_vector(q):
     >>> to_rotation_vector([0, 0, 0, -1]) + 0.0          # a half turn about z: +π ẑ, not −π ẑ
     array([0.        , 0.        , 3.14159265])
     """
-    q = _canonical(_unit(_attitudes(q, "q")))
+    return _rotation_vector(_unit(_attitudes(q, "q")))
+
+
+def _rotation_vector(q):
+    """The rotation vector of the unit quaternion q, 2 vec(log q) of whichever of q and −q is canonical:
+    ``to_rotation_vector`` once its input is read, and ``angular_velocity``'s step."""
     with np.errstate(over="ignore"):  # algebra.log's unused 1/w branch overflows for a subnormal w
-        return 2 * log(q)[..., 1:]
+        return 2 * log(_canonical(q))[..., 1:]
 
 
 # --- angular velocity -------------------------------------------------------------------
@@ -197,7 +202,8 @@ def angular_velocity(q0, q1, dt, frame="world"):
     leading_shape((q0, "q0"), (q1, "q1"), (dt[..., None], "dt"))
     frame = _choice(frame, "frame", FRAMES)
     q0, q1 = _unit(q0), _unit(q1)
-    step = to_rotation_vector(multiply(q1, conjugate(q0)) if frame == "world" else multiply(conjugate(q0), q1))
+    # (read and checked above: the step goes to the formula itself, not through to_rotation_vector's reading again)
+    step = _rotation_vector(_unit(multiply(q1, conjugate(q0)) if frame == "world" else multiply(conjugate(q0), q1)))
     if python_number:  # a plain dt takes the quaternions' precision (float32 kept), as numpy's own scalars do
         dt = dt.astype(step.dtype)
     return step / dt[..., None]
