@@ -16,6 +16,8 @@ dependencies:
   - ipykernel>=6
   - jupyterlab>=4
   - voila>=0.5
+  - jupyterlab-language-pack-zh-cn>=4  # make lab-zh
+  - jupyterlab-language-pack-zh-tw>=4
   # the tests
   - pytest>=7
   - nbval>=0.11
@@ -26,6 +28,9 @@ dependencies:
   - playwright>=1.40
   - papermill>=2.5
   - jupyter-book>=1.0.4,<2  # the book (make site)
+  - jieba>=0.42  # the Chinese books' search
+  - polib>=1.2  # the translations
+  - opencc>=1.1.6  # zh-TW from zh-CN
   # the habits
   - ruff>=0.6
   - pre-commit>=3

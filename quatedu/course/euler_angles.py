@@ -27,7 +27,7 @@ from .kit import (  # noqa: F401  (re-exported for the chapter and its presenter
     draw_body,
     presenter_mode,
     show_animation,
-    turn_drawn_body,
+    turn_body,
 )
 
 AIRCRAFT_AXES = (
@@ -93,7 +93,7 @@ def euler_explorer_picture(seq, figure=None):
 
     def show(first, second, third):
         q = euler.from_euler(np.array([first, second, third], float), seq, degrees=True)
-        turn_drawn_body(body, q)
+        turn_body(body, q)
         title.set_text(f"'{seq}' {kind}: ({first:g}°, {second:g}°, {third:g}°)")
         matrix_rows = "\n".join("  [" + "  ".join(f"{v:+.3f}" for v in row) + "]" for row in rotation.to_matrix(q))
         w, x, y, z = (f"{c:+.4f}" for c in q)

@@ -28,7 +28,7 @@ from .kit import (  # noqa: F401  (re-exported for the chapter and its presenter
     draw_body,
     presenter_mode,
     show_animation,
-    turn_drawn_body,
+    turn_body,
 )
 
 #: The rings of the gimbal: (name, local normal axis, radius); outer to inner, for 'ZYX'.
@@ -77,7 +77,7 @@ def _gimbal_into(ax):
             points = _ring_points(q, normal, radius)
             ring.set_data_3d(*points.T)
             mark.set_data_3d(*points[:1].T)
-        turn_drawn_body(body, orientations[-1])
+        turn_body(body, orientations[-1])
 
     return turn
 
@@ -180,13 +180,26 @@ def local_turns_picture(figure=None, size=(10, 4.8), legend_fontsize=10):
         texts = (f"Euler: yaw angle += {turn:.0f}°".replace("-", "−"), f"quaternion: local yaw {turn:.0f}°".replace("-", "−"))
         for body, path, attitudes, nose, title, text in zip(bodies, paths, (by_euler, by_quaternion),
                                                              (euler_nose, quaternion_nose), titles, texts):
-            turn_drawn_body(body, attitudes[-1])
+            turn_body(body, attitudes[-1])
             path.set_data_3d(*(1.05 * nose).T)
             title.set_text(text)
         heading.set_text(f"pitch {pitch:.0f}°".replace("-", "−") + " (−90°: nose straight up), then trying to yaw")
         return fig
 
     return show
+
+
+def gimbal_lock_frames(pitch=-90, turn=60, frames=16):
+    """The animation's figure and its frame function: ``frame(n)`` shows the turn grown to
+    ``turn * n / (frames - 1)``. Returns (figure, frame, frames)."""
+    fig = plt.figure()
+    show = local_turns_picture(fig, size=(9, 5), legend_fontsize=11)  # drawn once; each frame moves what moves
+    fig.subplots_adjust(bottom=0.12)
+
+    def frame(n):
+        show(pitch, turn * n / (frames - 1))
+
+    return fig, frame, frames
 
 
 def animate_gimbal_lock(pitch=-90, turn=60, frames=16):
@@ -197,13 +210,7 @@ def animate_gimbal_lock(pitch=-90, turn=60, frames=16):
     """
     from matplotlib.animation import FuncAnimation
 
-    fig = plt.figure()
-    show = local_turns_picture(fig, size=(9, 5), legend_fontsize=11)  # drawn once; each frame moves what moves
-    fig.subplots_adjust(bottom=0.12)
-
-    def frame(n):
-        show(pitch, turn * n / (frames - 1))
-
+    fig, frame, frames = gimbal_lock_frames(pitch, turn, frames)
     animation = FuncAnimation(fig, frame, frames=frames, interval=120)
     plt.close(fig)  # shown through the animation only
     return animation

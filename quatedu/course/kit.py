@@ -87,8 +87,8 @@ def draw_body(ax, q, alpha=1.0, axes_length=1.3, label=None):
     return drawn
 
 
-def update_body(drawn, q, axes_length=1.3):
-    """Turn what ``draw_body`` drew (the list it returned) by q, in place: a picture's ``show``
+def turn_body(drawn, q, axes_length=1.3):
+    """Turn what ``draw_body`` drew (the list it returned) to q, in place: a picture's ``show``
     moves the aircraft and its axes this way instead of drawing them anew. ``axes_length`` is
     the one ``draw_body`` was given."""
     drawn[0].set_verts(rotation.rotate(q, aircraft_triangles()))
@@ -180,7 +180,7 @@ def rotation_picture(figure=None):
         q = rotation.from_axis_angle(axis, np.deg2rad(angle_degrees))
         direction = axis / np.linalg.norm(axis)
         for body, line, title, quaternion, name in zip(bodies, rotation_axes, titles, (q, -q), ("q", "−q")):
-            update_body(body, quaternion)
+            turn_body(body, quaternion)
             line.set_data_3d(*np.transpose([-1.1 * direction, 1.1 * direction]))
             title.set_text(f"{name} = ({', '.join(signed(c) for c in quaternion)})")
         suptitle.set_text(

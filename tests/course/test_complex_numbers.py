@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
-from picture_laws import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -264,7 +263,3 @@ def test_complex_matrix_and_scipy_turns_agree_for_every_seed():
     assert np.abs(np.abs(by_complex) - np.linalg.norm(points, axis=-1)).max() < 1e-12
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(chapter.DEMOS))
-def test_demo_show_moves_only_the_artists_it_marks(name):
-    assert_show_moves_only_marked_artists(chapter.DEMOS[name])

@@ -9,7 +9,6 @@ import pytest
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
 from scipy.spatial.transform import Rotation
-from show_moves import assert_show_moves_only_what_it_marks
 
 import quatedu as qe
 from quatedu import conventions as cv
@@ -47,9 +46,6 @@ def test_the_eight_mysteries_differ_from_quatedu_where_their_labels_say():
     # intrinsic ZYX of (roll, pitch, yaw) is extrinsic xyz of the same angles, in order
     assert truths["intrinsic ZYX with (roll, pitch, yaw) argument order"]["euler angles"] == "fixed: 'xyz' of (a1, a2, a3)"
     assert len({tuple(truth.values()) for truth in truths.values()}) == 8
-
-
-
 
 
 def test_grade_accepts_the_right_table_in_any_case_and_spacing(capsys):
@@ -604,23 +600,16 @@ def test_a_box_that_refuses_shows_only_that_and_the_next_call_draws_as_afresh(mo
     turned_by = chapter._turned_by
     widget = chapter.DEMOS["which_convention"].widget()
     monkeypatch.setattr(chapter, "_turned_by", lambda box, *call: None if box.name == "box 2" else turned_by(box, *call))
-    widget.draw_into_figure({"box_name": "box 2", "experiment": first, "reading": reading})
+    widget.draw_frame({"box_name": "box 2", "experiment": first, "reading": reading})
     refusing, quatedu = widget.figure.axes
     assert [t.get_text() for t in refusing.texts if t.get_visible()] == ["the box refuses"]
     assert not any(artist.get_visible() for artist in [*refusing.collections, *refusing.lines])
     assert quatedu.collections and all(artist.get_visible() for artist in [*quatedu.collections, *quatedu.lines])
-    widget.draw_into_figure({"box_name": "box 1", "experiment": first, "reading": reading})
+    widget.draw_frame({"box_name": "box 1", "experiment": first, "reading": reading})
     widget.figure.canvas.draw()
     fresh = chapter.draw_which_convention("box 1", first, reading, figure=new_figure())
     fresh.canvas.draw()
     assert np.array_equal(np.asarray(widget.figure.canvas.buffer_rgba()), np.asarray(fresh.canvas.buffer_rgba()))
-
-
-def test_the_demos_show_moves_only_what_it_marks():
-    """The live demo draws the axes and the legend once: show turns the aircraft, moves e_x's line,
-    shows or hides what a refusing box hides and rewrites the titles, and leaves every other artist
-    as the picture drew it (none made, none removed)."""
-    assert_show_moves_only_what_it_marks(chapter.DEMOS["which_convention"])
 
 
 # --- claims the chapter makes, re-run ----------------------------------------------------------

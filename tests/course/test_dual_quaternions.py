@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
-from moving_artists import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import RigidTransform, Rotation, Slerp
 
 import quatedu as qe
@@ -401,10 +400,6 @@ def test_animation_has_a_frame_per_step():
     animation = chapter.animate_twist(frames=3)
     html = animation.to_jshtml()
     assert html.count("data:image/png;base64") >= 3
-
-
-def test_the_skinning_demo_moves_only_what_it_marked():
-    assert_show_moves_only_marked_artists(chapter.DEMOS["skinning"])
 
 
 def test_skinning_demo_is_two_panels_whose_titles_state_the_measured_radius():

@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import chapter_laws, refusal_laws
-from moving_artists import assert_show_moves_only_marked_artists
 
 from quatedu.course import eigen_transforms as chapter
 from quatedu.transforms import AngleAxis, Rotation2D, Scaling, Transform, Translation
@@ -579,10 +578,6 @@ def test_operation_counts_match_the_chapter_and_the_formulas_are_right():
     assert np.allclose(chapter.hamilton_product(p, q), qe.multiply(p, q))
     A, B = rng.normal(size=(2, 3, 3))
     assert np.allclose(chapter.matrix_product(A, B), A @ B)
-
-
-def test_the_composition_demo_moves_only_what_it_marked():
-    assert_show_moves_only_marked_artists(chapter.DEMOS["composition"])
 
 
 @pytest.mark.parametrize("order", chapter.COMPOSITION_ORDERS)

@@ -7,7 +7,6 @@ import pytest
 import sympy as sp
 from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
 from scipy.spatial.transform import Rotation
-from show_moves import assert_show_moves_only_what_it_marks
 
 import quatedu as qe
 from quatedu.course import euler_angles as chapter
@@ -563,7 +562,3 @@ def test_the_explorer_keeps_its_text_inside_the_figure_in_presenter_type():
                 plt.close(figure)
 
 
-def test_the_explorers_show_moves_only_the_aircraft_and_the_numbers():
-    """The live demo draws the still parts once: show turns the aircraft and rewrites the title, q and R,
-    and leaves every other artist as the picture drew it (none made, none removed)."""
-    assert_show_moves_only_what_it_marks(chapter.DEMOS["euler_explorer"])

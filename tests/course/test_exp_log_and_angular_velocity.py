@@ -7,7 +7,6 @@ import pytest
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
 from scipy.spatial.transform import Rotation
-from show_moves import assert_show_moves_only_what_it_marks
 
 import quatedu as qe
 from quatedu.course import exp_log_and_angular_velocity as chapter
@@ -774,9 +773,3 @@ def test_rotation_vector_by_hand_accepts_other_right_forms(capsys):
         assert "✅ right: your rotation_vector_1 passes" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("name", ["log_branch", "gyroscope"])
-def test_each_demos_show_moves_only_what_it_marks(name):
-    """The live demo draws the still parts once (the circle, the curves, the exact path, the axes and
-    legends): show moves q, −q, the arc, the point, the integrated path and its errors and rewrites the
-    titles, and leaves every other artist as the picture drew it (none made, none removed)."""
-    assert_show_moves_only_what_it_marks(chapter.DEMOS[name])

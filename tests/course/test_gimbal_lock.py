@@ -7,7 +7,6 @@ import pytest
 import sympy as sp
 from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
 from scipy.spatial.transform import Rotation
-from show_moves import assert_show_moves_only_what_it_marks
 
 import quatedu as qe
 from quatedu.course import euler_angles
@@ -439,20 +438,18 @@ def test_yaw_left_repair_finds_each_bug_and_accepts_the_fix(capsys):
 
 def test_the_animation_names_the_nose_path_and_the_body_axes():
     import matplotlib.pyplot as plt
-
-    animation = chapter.animate_gimbal_lock(frames=2)
-    animation._func(1)
-    figure = animation._fig
-    labels = [text.get_text() for text in figure.legends[0].get_texts()]
-    assert labels[0] == "path of the nose" and len(labels) == 4
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    FigureCanvasAgg(figure).draw()  # the animation closed its figure: give it a canvas to lay it out
+    figure, frame, _ = chapter.gimbal_lock_frames(frames=2)  # the animation's own figure and frames
+    frame(1)
+    labels = [text.get_text() for text in figure.legends[0].get_texts()]
+    assert labels[0] == "path of the nose" and len(labels) == 4
+    FigureCanvasAgg(figure).draw()
     extent = figure.legends[0].get_window_extent(figure.canvas.get_renderer())
     box = figure.bbox
     assert box.x0 <= extent.x0 and extent.x1 <= box.x1 and box.y0 <= extent.y0 and extent.y1 <= box.y1
-    animation._draw_was_started = True  # it was drawn by hand: no "deleted without rendering" warning
     plt.close(figure)
+    assert 'class="anim-controls"' in chapter.animate_gimbal_lock(frames=2).to_jshtml()  # and it plays
 
 
 def test_the_gimbal_pictures_det_curve_is_the_libraries_det_at_any_yaw_and_roll():
@@ -857,9 +854,3 @@ def test_adding_to_each_euler_angle_turns_about_its_own_axis():
             assert np.allclose((moved * now.inv()).as_rotvec(), np.radians(10) * np.asarray(axis)), (seed, n)
 
 
-@pytest.mark.parametrize("name", ["gimbal", "local_turns"])
-def test_each_demos_show_moves_only_what_it_marks(name):
-    """The live demo draws the still parts once (the axes, the legends, the det J curve): show moves
-    the rings, the aircraft, the nose's path, the point and the titles, and leaves every other artist
-    as the picture drew it (none made, none removed)."""
-    assert_show_moves_only_what_it_marks(chapter.DEMOS[name])

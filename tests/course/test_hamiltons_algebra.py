@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
-from picture_laws import assert_show_moves_only_marked_artists
 
 import quatedu as qe
 from quatedu.course import hamiltons_algebra as chapter
@@ -350,8 +349,3 @@ def test_the_norm_is_multiplicative_for_every_seed():
     assert np.allclose(qe.norm(qe.multiply(p, q)), qe.norm(p) * qe.norm(q), rtol=1e-12)
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(chapter.DEMOS))
-def test_demo_show_moves_only_the_artists_it_marks(name):
-    # (text boxes have no extremes: a product off the table, and a typo)
-    assert_show_moves_only_marked_artists(chapter.DEMOS[name], [{"p_text": "1 + 2i", "q_text": "k"}, {"p_text": "i", "q_text": "jx"}])

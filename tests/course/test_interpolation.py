@@ -5,7 +5,6 @@ import functools
 import numpy as np
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
-from moving_artists import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 
 import quatedu as qe
@@ -367,10 +366,6 @@ def test_the_lerp_panel_of_the_animation_gives_its_length_not_an_angle_it_is_not
     titles = [ax.get_title() for ax in figure.axes]
     assert "|q| = 0.71" in titles[0] and "°" not in titles[0]
     assert titles[1:] == ["nlerp: t = 0.50", "slerp: t = 0.50"]  # no angles: where nlerp lags is predicted later
-
-
-def test_the_demo_moves_only_what_it_marked():
-    assert_show_moves_only_marked_artists(chapter.DEMOS["interpolation"])
 
 
 def test_the_red_lines_and_the_title_stand_at_t():

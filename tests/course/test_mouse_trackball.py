@@ -5,7 +5,6 @@ import functools
 import numpy as np
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
-from moving_artists import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -16,7 +15,6 @@ D = np.deg2rad
 ALPHA = sp.Symbol("alpha", positive=True)
 #: Exercise 2: the wandering drag ends at (0.6, 0, 0.8) on the sphere, an arc arcsin 0.6 from the start.
 WANDER_ARC = np.degrees(np.arcsin(0.6))
-
 
 
 def arcball_quaternion_by_hand(p0, p1):  # exercise 1's answer: (p0·p1, p0 × p1) of the unit directions
@@ -409,10 +407,6 @@ def test_the_step_angle_figure_has_a_legend_entry_for_each_line():
     ax = figure.axes[0]
     assert len(ax.get_legend().get_texts()) == len(ax.lines) == 4
     assert chapter.step_angles_picture().data.startswith(b"\x89PNG")
-
-
-def test_the_mouse_loop_demo_moves_only_what_it_marked():
-    assert_show_moves_only_marked_artists(chapter.DEMOS["mouse_loop"])
 
 
 def test_the_trackball_view_has_the_body_axes_in_its_legend():

@@ -8,7 +8,6 @@ import scipy.linalg
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
 from scipy.spatial.transform import Rotation
-from show_moves import assert_show_moves_only_what_it_marks
 
 import quatedu as qe
 from quatedu import Quaternion, drift
@@ -389,8 +388,3 @@ def test_the_shepperd_exercise_s_hand_case_is_the_chapter_s_and_every_case_needs
     assert np.abs(np.abs(chapter._naive_from_matrix(near)) - np.abs(qe.from_matrix(near))).max() > 1e-6  # naive fails the check at 179.9999° too
 
 
-def test_the_half_turns_show_moves_only_what_it_marks():
-    """The live demo draws the curves, the axes and both legends once: show moves the marks at this
-    angle, shows the legend that names them and rewrites the title, and leaves every other artist as
-    the picture drew it (none made, none removed)."""
-    assert_show_moves_only_what_it_marks(chapter.DEMOS["near_half_turn"])

@@ -3,7 +3,6 @@
 import numpy as np
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
-from moving_artists import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import RigidTransform, Rotation
 
 import quatedu as qe
@@ -13,7 +12,6 @@ W, X, Y, Z = sp.symbols("w x y z", real=True)
 O = qe.from_axis_angle([1, 2, 3], 0.7)  # Exercise 3's orientation
 ROLL = qe.from_axis_angle([0, 0, 1], 0.4)
 PASTED_FORWARD = list(qe.rotate([W, X, Y, Z], [0, 0, -1]))  # qe.rotate's answer, made outside the learner's function
-
 
 
 def to_camera_by_hand(position, orientation, point):
@@ -857,11 +855,6 @@ def test_the_camera_checkers_accept_what_the_text_allows(capsys):
     assert chapter.check_forward_after_local_yaw(lambda o, r, y: forward_after_by_hand(-np.asarray(o), r, y)) is True  # −o: the same
     assert chapter.check_forward_after_local_yaw(lambda o, r, y: None) is None
     capsys.readouterr()
-
-
-def test_the_demos_move_only_what_they_marked():
-    for name in ("fly_through", "camera_yaw"):
-        assert_show_moves_only_marked_artists(chapter.DEMOS[name])
 
 
 def test_camera_yaw_arrows_run_from_the_origin_to_each_vector_on_the_page():

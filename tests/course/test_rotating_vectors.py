@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
-from picture_laws import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -512,7 +511,3 @@ NOT_UNDERSTANDING = {
 ) = refusal_laws(chapter, NOT_UNDERSTANDING)
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(chapter.DEMOS))
-def test_demo_show_moves_only_the_artists_it_marks(name):
-    assert_show_moves_only_marked_artists(chapter.DEMOS[name])

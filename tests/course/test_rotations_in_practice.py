@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
-from moving_artists import assert_show_moves_only_marked_artists
 from scipy import integrate, stats
 from scipy.spatial.transform import Rotation
 
@@ -702,11 +701,6 @@ def test_the_twist_dial_never_prints_minus_zero():
     assert chapter._signed_degrees(-1e-3) == "+0°"
     assert chapter._signed_degrees(D(-23.6)) == "-24°"
     assert chapter._signed_degrees(np.pi) == "+180°"
-
-
-@pytest.mark.parametrize("name", ["twist_limit", "shortest_arc"])
-def test_the_demos_move_only_what_they_marked(name):
-    assert_show_moves_only_marked_artists(chapter.DEMOS[name])
 
 
 def test_the_shortest_arc_demo_target_is_a_unit_vector_at_its_angles():

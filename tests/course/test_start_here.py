@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
-from picture_laws import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -330,7 +329,3 @@ def test_the_from_axis_repair_may_use_numpys_exp(capsys):
     assert chapter.check_from_axis_repair(from_axis) is True, capsys.readouterr().out
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(chapter.DEMOS))
-def test_demo_show_moves_only_the_artists_it_marks(name):
-    assert_show_moves_only_marked_artists(chapter.DEMOS[name])

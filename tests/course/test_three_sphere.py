@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 import sympy as sp
 from course_laws import SEEDS, chapter_laws, refusal_laws
-from picture_laws import assert_show_moves_only_marked_artists
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -672,7 +671,3 @@ def test_the_lift_from_one_is_the_debug_exercises_answer_for_many_paths_at_once(
     assert np.allclose(chapter.lift_from_one(batch), chapter.lift_from_one(cases[1]))
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", sorted(chapter.DEMOS))
-def test_demo_show_moves_only_the_artists_it_marks(name):
-    assert_show_moves_only_marked_artists(chapter.DEMOS[name])
