@@ -172,13 +172,14 @@ def _containers(figure):
 def assert_show_moves_only_what_it_marks(demo):
     """For each set of still controls in the demo's sample calls, its picture's ``show``, called with the
     moving values of every sample call in turn, keeps the same artists (none added, none removed) and
-    changes none that is not marked with ``moves``; and some marked artist is in the figure."""
+    changes none that is not marked with ``moves``; and some marked artist is in the figure. What a
+    marked artist holds (a legend's texts and boxes) is drawn with it, and so moves with it too.
+    (A demo whose moving controls are text boxes has one sample: its defaults.)"""
     from quatedu.course.demo import MOVING, new_figure
 
     assert demo.picture is not None, "the demo has no picture"
     calls = demo.sample_calls()
     moving = [{name: values[name] for name in demo.moving} for values in calls]
-    assert len({repr(sorted(values.items())) for values in moving}) > 1, "the sample calls give show one set of values only"
     stills = []
     for values in calls:
         still = {name: value for name, value in values.items() if name not in demo.moving}
@@ -192,14 +193,15 @@ def assert_show_moves_only_what_it_marks(demo):
             before = figure.findobj()
             marked = [artist for artist in before if artist in MOVING]
             assert marked, f"nothing in the picture is marked with moves, at {still}"
-            looks = {id(artist): _look(artist) for artist in before if artist not in MOVING}
+            drawn_with = {id(part) for artist in marked for part in artist.findobj()}  # (itself and what it holds)
+            looks = {id(artist): _look(artist) for artist in before if id(artist) not in drawn_with}
             stale = {id(artist) for artist in before if artist.stale}
             assert show(**values) is figure, "show returns the figure"
             after = figure.findobj()
             assert [id(artist) for artist in after] == [id(artist) for artist in before], \
                 f"show added or removed artists at {still, values}"
             for artist in after:
-                if artist in MOVING:
+                if id(artist) in drawn_with:
                     continue
                 assert _look(artist) == looks[id(artist)], f"show changed the unmarked {artist!r} at {still, values}"
                 if id(artist) not in stale | _containers(figure):
