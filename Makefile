@@ -41,9 +41,11 @@ translations: $(INSTALLED)
 	$(BIN)/python translations/prose.py build zh_CN
 	$(BIN)/python translations/prose.py build zh_TW
 
-# Everything: library, course, docstrings, every notebook (nbval), the browser and the site.
+# Everything: library, course, docstrings, every notebook (nbval), the browser and the site, on
+# every core. --dist loadgroup keeps together what tests/conftest.py groups: each notebook's cells
+# in one worker, in order (nbval), and the tests of the book, of Lab and of Voila each in one worker.
 test: $(INSTALLED) $(LABCONFIG)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n auto --dist loadgroup
 
 # The edit loop: library and course tests and docstrings; no notebooks, browser, site or slow tests,
 # on every core (pytest-xdist: about 50 s on two, where one took 90).

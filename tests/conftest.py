@@ -20,17 +20,36 @@ import pytest
 from named_quaternions import SEED
 from servers import CHROMIUM, CHROMIUM_ARGS, ROOT, Server, free_port, jupyter_environment, root_flag
 
+#: What must run in one pytest-xdist worker under ``--dist loadgroup`` (``make test``), by the
+#: session fixture it starts: the book is built, and Lab and Voila are served, once per worker.
+ONE_WORKER_FIXTURES = ("built_site", "lab", "voila")
 
-def pytest_collection_modifyitems(items):
-    """Mark what runs notebooks, browsers or the site build, so ``make check`` can leave it out."""
+
+def pytest_collection_modifyitems(config, items):
+    """Mark what runs notebooks, browsers or the site build, so ``make check`` can leave it out;
+    and group for ``make test``'s two workers what must stay together.
+
+    A notebook's cells are one kernel's steps in order, so every cell of it runs in one worker,
+    in order (xdist's default ``load`` would deal them out to both, each worker with its own
+    kernel missing the other's cells); the book, Lab and Voila are each started in one worker.
+    """
     for item in items:
         path = Path(str(item.fspath))
+        fixtures = getattr(item, "fixturenames", ())
         if path.suffix == ".ipynb":
             item.add_marker(pytest.mark.notebooks)
+            item.add_marker(pytest.mark.xdist_group(str(path)))
         elif "browser" in path.parts:
             item.add_marker(pytest.mark.browser)
-        if "built_site" in getattr(item, "fixturenames", ()):
+        if "built_site" in fixtures:
             item.add_marker(pytest.mark.site)
+        shared = [name for name in ONE_WORKER_FIXTURES if name in fixtures]
+        if shared and path.suffix != ".ipynb":
+            item.add_marker(pytest.mark.xdist_group(shared[0]))
+    grouped = not hasattr(config, "workerinput") or config.getoption("loadgroup", False)  # (set in a worker)
+    if not grouped and any(Path(str(item.fspath)).suffix == ".ipynb" for item in items):
+        raise pytest.UsageError("notebooks under pytest-xdist need --dist loadgroup, as make test runs them: "
+                                "any other --dist may deal one notebook's cells out to several kernels")
 
 
 @pytest.fixture(autouse=True)
