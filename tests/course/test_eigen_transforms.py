@@ -1,6 +1,7 @@
 """Chapter 13, Eigen-style transforms: the checkers and the demos of its course module."""
 
 import functools
+import re
 import shutil
 import subprocess
 import warnings
@@ -411,7 +412,18 @@ int main() {
     for (int i = 0; i < (d == flat.data() ? 9 : 16); ++i) std::printf("%.7g ", d[i]);
     std::printf("\n");
   }
+  Affine2d alone = Affine2d::Identity(); alone.shear(0.5, 0.2);
+  Affine2d turned = Affine2d::Identity(); turned.rotate(Rotation2Dd(0.3)).shear(0.5, 0.2);
+  for (const double* d : {alone.data(), turned.data()}) { for (int i = 0; i < 9; ++i) std::printf("%.17g ", d[i]); std::printf("\n"); }
 }
+"""
+#: What Eigen 3.4 refuses to compile, one function each, in one translation unit (one parse of the
+#: headers, not three): each refusal is told by its own error, at its own line.
+EIGEN_REFUSED = r"""#include <Eigen/Geometry>
+using namespace Eigen;
+int copy_initialised() { Affine3f t = AngleAxisf(0.2f, Vector3f::UnitZ()); return t.data()[0] > 0; }
+int eigen2_start() { Affine3f aux(Affine3f::Identity()); aux.translation().start<2>() = Vector2f(7, 8); return 0; }
+int preshear() { Affine2d t = Affine2d::Identity(); t.preshear(0.5, 0.2); return t.data()[0] > 0; }
 """
 
 
@@ -423,33 +435,22 @@ def test_eigen_refuses_copy_initialisation_and_stores_transforms_as_the_chapter_
         return subprocess.run(["g++", "-std=c++17", f"-I{EIGEN}", *options, str(tmp_path / "t.cpp"), "-o", str(tmp_path / "t")],
                               capture_output=True, text=True)
 
-    refused = compile_("#include <Eigen/Geometry>\nusing namespace Eigen;\n"
-                       "int main() { Affine3f t = AngleAxisf(0.2f, Vector3f::UnitZ()); return t.data()[0] > 0; }\n", "-fsyntax-only")
-    assert refused.returncode != 0 and "conversion from" in refused.stderr  # copy-initialisation: refused
+    refused = compile_(EIGEN_REFUSED, "-fsyntax-only")
+    assert refused.returncode != 0
+    # copy-initialisation (line 3); Eigen 3.4 spells Eigen 2's start<2>() head<2>() (line 4); Eigen 3.4's preshear (line 5)
+    assert re.search(r"t\.cpp:3:\d+: error: conversion from", refused.stderr), refused.stderr
+    assert re.search(r"t\.cpp:4:\d+: error: .*no member named ‘start’", refused.stderr), refused.stderr
+    assert "THIS_METHOD_IS_ONLY_FOR_VECTORS_OF_A_SPECIFIC_SIZE" in refused.stderr and re.search(r"t\.cpp:5:\d+:\s+required from", refused.stderr), refused.stderr
     built = compile_(EIGEN_PROGRAM)
     assert built.returncode == 0, built.stderr  # direct-initialisation, assignment, and a product already a Transform
-    same, product, flat, aux = subprocess.run([str(tmp_path / "t")], capture_output=True, text=True, check=True).stdout.splitlines()
+    same, product, flat, aux, alone, turned = subprocess.run([str(tmp_path / "t")], capture_output=True, text=True, check=True).stdout.splitlines()
     assert same == "1"
     numbers = [np.array(line.split(), float) for line in (product, flat, aux)]
     turn = AngleAxis(0.2, [0, 0, 1])
     assert np.allclose(numbers[0], (Translation(7.0, 8.0, 9.0) * turn * Scaling(2.0)).data(), atol=1e-6)
     assert np.allclose(numbers[1], (Translation(7.0, 8.0) * Rotation2D(0.2)).data(), atol=1e-6)
     assert np.allclose(numbers[2], chapter.opengl_matrix_2d(Translation(7.0, 8.0) * Rotation2D(0.2)), atol=1e-6)
-
-    def refused(statement):
-        return compile_("#include <Eigen/Geometry>\nusing namespace Eigen;\nint main() { " + statement + " }\n", "-fsyntax-only")
-
-    eigen2_start = refused("Affine3f aux(Affine3f::Identity()); aux.translation().start<2>() = Vector2f(7, 8); return 0;")
-    assert eigen2_start.returncode != 0 and "no member named ‘start’" in eigen2_start.stderr  # Eigen 3.4 spells it head<2>()
-    preshear = refused("Affine2d t = Affine2d::Identity(); t.preshear(0.5, 0.2); return t.data()[0] > 0;")
-    assert preshear.returncode != 0 and "THIS_METHOD_IS_ONLY_FOR_VECTORS_OF_A_SPECIFIC_SIZE" in preshear.stderr  # Eigen 3.4's preshear
-    sheared = compile_("#include <Eigen/Geometry>\n#include <cstdio>\nusing namespace Eigen;\nint main() {\n"
-                       "  Affine2d alone = Affine2d::Identity(); alone.shear(0.5, 0.2);\n"
-                       "  Affine2d turned = Affine2d::Identity(); turned.rotate(Rotation2Dd(0.3)).shear(0.5, 0.2);\n"
-                       "  for (const double* d : {alone.data(), turned.data()}) { for (int i = 0; i < 9; ++i) std::printf(\"%.17g \", d[i]); std::printf(\"\\n\"); }\n}\n")
-    assert sheared.returncode == 0, sheared.stderr
-    alone, turned = (np.array(line.split(), float) for line in
-                     subprocess.run([str(tmp_path / "t")], capture_output=True, text=True, check=True).stdout.splitlines())
+    alone, turned = (np.array(line.split(), float) for line in (alone, turned))
     assert np.allclose(alone.reshape(3, 3, order="F")[:2, :2], [[1.0, 0.2], [0.5, 1.0]])  # the chapter's ((1, sy), (sx, 1))
     assert np.allclose(turned, Transform(dim=2).rotate(Rotation2D(0.3)).shear(0.5, 0.2).data())  # shear acts first, as quatedu's
 
