@@ -12,7 +12,6 @@ symbols, so that the very same formula runs on both.
 import numpy as np
 
 from .validation import (
-    BLOCK_SIZE,  # noqa: F401  (where older code looks for it)
     SCALAR,
     Components,
     is_symbolic,

@@ -24,7 +24,7 @@ import numpy as np
 from .algebra import multiply
 from .arrays import cos, sin
 from .rotation import rotate
-from .validation import EULER_ANGLES, NONZERO_QUATERNION, check_choice, validated
+from .validation import EULER_ANGLES, NONZERO_QUATERNION, check_one_of, validated
 
 AXES = "xyz"
 
@@ -112,7 +112,7 @@ def from_euler(angles, seq, degrees=False):
     True
     """
     axes, extrinsic = parse_sequence(seq)
-    if check_choice(degrees, "degrees", (True, False)):
+    if check_one_of(degrees, "degrees", (True, False)):
         angles = np.deg2rad(angles) if angles.dtype != object else angles * _sympy_pi() / 180
     turns = [_axis_turn(axis, angles[..., n]) for n, axis in enumerate(axes)]
     first, second, third = turns
@@ -137,7 +137,7 @@ def euler_rate_jacobian(angles, seq, degrees=False):
     0.0
     """
     axes, extrinsic = parse_sequence(seq)
-    if check_choice(degrees, "degrees", (True, False)):
+    if check_one_of(degrees, "degrees", (True, False)):
         angles = np.deg2rad(angles)
     turns = [_axis_turn(axis, angles[..., n]) for n, axis in enumerate(axes)]
     unit = np.eye(3, dtype=angles.dtype)
@@ -242,4 +242,4 @@ def to_euler(q, seq, degrees=False):
             GimbalLockWarning,
             stacklevel=3,  # past the validating decorator, to the caller
         )
-    return np.rad2deg(angles) if check_choice(degrees, "degrees", (True, False)) else angles
+    return np.rad2deg(angles) if check_one_of(degrees, "degrees", (True, False)) else angles

@@ -19,7 +19,7 @@ from .validation import (
     QUATERNION,
     SCALAR,
     check_angles,
-    check_choice,
+    check_one_of,
     validated,
 )
 
@@ -73,7 +73,7 @@ def nlerp(q0, q1, t, shortest=True):
     >>> np.round(nlerp([1, 0, 0, 0], [0, 0, 0, 1], 0.5), 4)
     array([0.7071, 0.    , 0.    , 0.7071])
     """
-    q0, q1, t = _unit(q0), _shortest(q0, _unit(q1), check_choice(shortest, "shortest", (True, False))), t[..., None]
+    q0, q1, t = _unit(q0), _shortest(q0, _unit(q1), check_one_of(shortest, "shortest", (True, False))), t[..., None]
     chord = (1 - t) * q0 + t * q1
     length = np.sqrt(dot(chord, chord))
     if not np.all(length > 0):
@@ -112,7 +112,7 @@ def slerp(q0, q1, t, shortest=True):
     array([0.7071, 0.    , 0.    , 0.7071])
     """
     q0, q1, t = _unit(q0), _unit(q1), t[..., None]
-    q1 = _shortest(q0, q1, check_choice(shortest, "shortest", (True, False)))
+    q1 = _shortest(q0, q1, check_one_of(shortest, "shortest", (True, False)))
     cosine = dot(q0, q1)[..., None]  # cos Ω
     perpendicular = q1 - cosine * q0  # sin Ω times p
     sine = np.sqrt(dot(perpendicular, perpendicular))[..., None]
@@ -148,7 +148,7 @@ def slerp_by_powers(q0, q1, t, shortest=True):
     True
     """
     q0, q1 = normalize(q0), normalize(q1)
-    q1 = _shortest(q0, q1, check_choice(shortest, "shortest", (True, False)))
+    q1 = _shortest(q0, q1, check_one_of(shortest, "shortest", (True, False)))
     step = log(multiply(inverse(q0), q1))
     return multiply(q0, exp(t[..., None] * step))
 

@@ -13,7 +13,7 @@ ValueError: q is [ 1.  0. nan  0.], which is non-finite (nan or inf); q must be 
 What the validators accept
 --------------------------
 - **Numbers**: integers and booleans become float64; **float32 (and other float
-  dtypes) are kept**, so that chapter 10 can study float32 rounding, and the result
+  dtypes) are kept**, so that chapter 15 can study float32 rounding, and the result
   of a formula has the dtype of its inputs. NaN and ±inf are refused.
 - **Shapes**: the last axis holds the components (4 for a quaternion, 3 for a vector,
   3×3 for a matrix); the leading axes broadcast as in numpy (``check_broadcast``).
@@ -119,12 +119,12 @@ def _index(mask):
     return tuple(int(i) for i in np.argwhere(mask)[0])
 
 
-def _at(name, array, bad, core):
+def _at(name, array, bad):
     """``name`` and the element where ``bad`` (over the leading axes) is first True."""
     if bad.ndim == 0:
         return name, array
     where = _index(bad)
-    return f"{name} at index {where}", array[where] if core else array[where]
+    return f"{name} at index {where}", array[where]
 
 
 def _all_finite(array):
@@ -144,7 +144,7 @@ def _refuse_non_finite(array, name, accepted, core):
     bad = ~np.isfinite(array)
     for _ in range(core):
         bad = bad.any(axis=-1)
-    where, element = _at(name, array, bad, core)
+    where, element = _at(name, array, bad)
     raise ValueError(f"{where} is {element}, which is non-finite (nan or inf); {name} must be {accepted}")
 
 
@@ -218,7 +218,7 @@ class Components(Kind):
             length2 = np.einsum("...i,...i->...", array, array)
         zero = ~np.any(array != 0, axis=-1)
         if np.any(zero):
-            where, element = _at(name, array, zero, 1)
+            where, element = _at(name, array, zero)
             what = "the zero quaternion (0, 0, 0, 0)" if self.size == 4 else "the zero vector"
             lacks = "no direction and no inverse" if self.size == 4 else "no direction"
             raise ValueError(
@@ -227,12 +227,12 @@ class Components(Kind):
             )
         tiny = length2 < smallest
         if np.any(tiny):
-            where, element = _at(name, array, tiny, 1)
+            where, element = _at(name, array, tiny)
             raise ValueError(
                 f"{where} is {element}, so small that its squared length underflows "
                 f"{array.dtype}; scale it towards 1 (its direction is what counts); {name} must be {self.accepted}"
             )
-        where, element = _at(name, array, length2 > largest, 1)
+        where, element = _at(name, array, length2 > largest)
         raise ValueError(
             f"{where} is {element}, so large that its squared length overflows "
             f"{array.dtype}; scale it towards 1 (its direction is what counts); {name} must be {self.accepted}"
@@ -290,7 +290,7 @@ def _check_rotation(R, name, tolerance, accepted):
     if not np.all(determinant > 0):
         bad = ~(determinant > 0)
         worst = determinant[_index(bad)] if determinant.ndim else determinant
-        where, _ = _at(name, R, bad, 2)
+        where, _ = _at(name, R, bad)
         raise ValueError(
             f"{where} is not a rotation: det {name} = {float(worst):.3g}, and a rotation has det +1 "
             f"(a negative determinant is a reflection, zero a projection); {name} must be {accepted}"
@@ -298,7 +298,7 @@ def _check_rotation(R, name, tolerance, accepted):
     if not np.all(error <= tolerance):
         bad = ~(error <= tolerance)
         worst = error[_index(bad)] if error.ndim else error
-        where, _ = _at(name, R, bad, 2)
+        where, _ = _at(name, R, bad)
         raise ValueError(
             f"{where} is not a rotation: |R R^T - I| = {float(worst):.3g}, more than the accepted "
             f"{tolerance:g} (small drift, say 1e-10, is fine; re-orthogonalise a drifted matrix "
@@ -394,7 +394,7 @@ def check_matrix(A, name="A", size=None):
     return _checked(SQUARE_MATRIX if size is None else Matrices(size), A, name, False)
 
 
-def check_choice(value, name, accepted):
+def check_one_of(value, name, accepted):
     """``value`` if it is one of ``accepted`` (strings or flags), else a ValueError listing them."""
     if isinstance(value, (str, bool, int, float)) and value in accepted:
         return value

@@ -7,8 +7,9 @@ from named_quaternions import random_quaternions
 
 import quatedu as qe
 from quatedu import arrays
+from quatedu.validation import BLOCK_SIZE
 
-BIG = 3 * arrays.BLOCK_SIZE + 17  # several blocks and a ragged last one
+BIG = 3 * BLOCK_SIZE + 17  # several blocks and a ragged last one
 
 
 def test_symbolic_values_are_recognised():
@@ -44,15 +45,15 @@ def test_big_batches_give_the_same_numbers_as_small_ones(function, arguments, rn
 
 
 def test_big_batches_keep_their_leading_shape(rng):
-    q = random_quaternions(rng, BIG - 17).reshape(3, arrays.BLOCK_SIZE, 4)
-    assert qe.to_matrix(q).shape == (3, arrays.BLOCK_SIZE, 3, 3)
+    q = random_quaternions(rng, BIG - 17).reshape(3, BLOCK_SIZE, 4)
+    assert qe.to_matrix(q).shape == (3, BLOCK_SIZE, 3, 3)
     assert qe.multiply(q, q[0]).shape == q.shape
 
 
 def test_a_zero_quaternion_deep_in_a_big_batch_is_reported_where_it_is(rng):
     q = random_quaternions(rng, BIG)
-    q[2 * arrays.BLOCK_SIZE + 5] = 0
-    with pytest.raises(ValueError, match=rf"index \({2 * arrays.BLOCK_SIZE + 5},\)"):
+    q[2 * BLOCK_SIZE + 5] = 0
+    with pytest.raises(ValueError, match=rf"index \({2 * BLOCK_SIZE + 5},\)"):
         qe.to_matrix(q)
     with pytest.raises(ValueError, match="zero quaternion"):
         qe.rotate(q, np.ones(3))

@@ -286,7 +286,7 @@ NOT_FUZZED = {
     "arrays",  # the formulas' own helpers (unstack, stack, sqrt, …), not a boundary
     "validation.Kind", "validation.Components", "validation.Scalars", "validation.Matrices",
     "validation.validated", "validation.is_symbolic", "validation.leading_shapes",
-    "validation.check_broadcast", "validation.check_choice", "validation.read_exactly", "validation.call_back",
+    "validation.check_broadcast", "validation.check_one_of", "validation.read_exactly", "validation.call_back",
     "euler.GimbalLockWarning",
     "statistics.ConvergenceWarning",
     # the probes take a black box of another library's functions, not numbers; the
