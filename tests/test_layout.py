@@ -12,7 +12,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = ROOT / "quatedu"
-COURSE_SHARED = {"kit", "demo", "exercise"}
+COURSE_SHARED = {"kit", "demo", "exercise", "source_tutorial"}
 
 
 def module_name(path):

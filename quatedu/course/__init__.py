@@ -24,11 +24,12 @@ here, nothing else of the course:
  15     15-numerical-drift                                 ``numerical_drift``
 ======  ==================================================  ================================
 
-What many chapters share lives in three modules the chapters import, never each
+What many chapters share lives in four modules the chapters import, never each
 other: ``kit`` (the aircraft, the letter F, 3-D axes, animations, presenter mode),
-``demo`` (the Demo machinery: a drawing function and its controls) and ``exercise``
-(the checker machinery). The course needs matplotlib and ipywidgets
-(``pip install -e '.[course]'``); the library does not.
+``demo`` (the Demo machinery: a drawing function and its controls), ``exercise``
+(the checker machinery) and ``source_tutorial`` (the source tutorial's C++
+``Quaternion`` class, transliterated once, as it is printed). The course needs
+matplotlib and ipywidgets (``pip install -e '.[course]'``); the library does not.
 """
 
 #: Each chapter's module and its notebook (in notebooks/), in the order of the course.

@@ -13,6 +13,7 @@ from scipy.spatial.transform import Rotation
 import quatedu as qe
 from quatedu import conventions as cv
 from quatedu.course import conventions_fingerprinted as chapter
+from quatedu.course import source_tutorial
 from quatedu.course.exercise import calls
 
 QUATEDU_TRUTH = cv.hidden_truth()
@@ -157,7 +158,7 @@ def test_the_tutorial_transliteration_is_quatedu_in_another_order_for_every_seed
         rng = np.random.default_rng(seed)
         p, q = qe.normalize(rng.normal(size=(2, 4)))
         tp, tq = (chapter.TutorialQuaternion(*np.roll(a, -1)) for a in (p, q))
-        assert np.allclose(chapter._tutorial_numbers(tp * tq), np.roll(qe.multiply(p, q), -1)), seed
+        assert np.allclose(source_tutorial.xyzw(tp * tq), np.roll(qe.multiply(p, q), -1)), seed
         turn_p = Rotation.from_quat(np.roll(p, -1))
         assert np.allclose(np.reshape(tp.getMatrix(), (4, 4))[:3, :3], turn_p.as_matrix()), seed  # row by row
         assert np.allclose(np.reshape(tp.getMatrix(), (4, 4), order="F")[:3, :3], turn_p.inv().as_matrix()), seed
@@ -166,7 +167,7 @@ def test_the_tutorial_transliteration_is_quatedu_in_another_order_for_every_seed
         pitch, yaw, roll = rng.uniform(-180, 180, 3)
         made = chapter.TutorialQuaternion.FromEuler(pitch, yaw, roll)
         expected = Rotation.from_euler("xyz", [roll, pitch, yaw], degrees=True).as_quat()
-        assert np.isclose(abs(np.dot(chapter._tutorial_numbers(made), expected)), 1), seed
+        assert np.isclose(abs(np.dot(source_tutorial.xyzw(made), expected)), 1), seed
 
 
 @pytest.mark.parametrize("library", sorted(chapter.DOCUMENTED))

@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation
 
 import quatedu as qe
 from quatedu.course import euler_angles as chapter
-from quatedu.course.conventions_fingerprinted import TutorialQuaternion
+from quatedu.course.source_tutorial import TutorialQuaternion
 
 D = np.deg2rad
 NOSE, LEFT_WING, UP = np.eye(3)

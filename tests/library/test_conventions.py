@@ -1,6 +1,6 @@
-"""Conventions, fingerprinted: the probes recover simulated libraries, SciPy, sympy, quatedu and a
-C++ tutorial's class; the simulated libraries behave as real ones; a probe says "not offered" or
-"inconsistent" where it must. (The mystery boxes and the grader are course material: tests/course.)"""
+"""Conventions, fingerprinted: the probes recover simulated libraries, SciPy, sympy, quatedu and the
+source tutorial's C++ class (quatedu.course.source_tutorial); the simulated libraries behave as real
+ones; a probe says "not offered" or "inconsistent" where it must. (The mystery boxes and the grader are course material: tests/course.)"""
 
 import dataclasses
 import itertools
@@ -17,6 +17,7 @@ from scipy.spatial.transform import Rotation
 
 import quatedu as qe
 from quatedu import conventions as cv
+from quatedu.course.source_tutorial import tutorial_box
 
 QUATEDU_TRUTH = cv.hidden_truth()
 ALGEBRA = {"storage": cv.STORAGES, "product": cv.PRODUCTS, "rotations": cv.SENSES, "matrix": cv.MATRICES}
@@ -175,72 +176,12 @@ def test_sympy_does_not_see_gimbal_lock_in_floating_point():
     assert cv.probe_gimbal_lock(sympy_box(exact=False)) == "neither angle 0"
 
 
-class TutorialQuaternion:
-    """A quaternion class in the style of the C++ OpenGL tutorials, transliterated.
-
-    Constructed as (x, y, z, w); operator* is Hamilton's product; rotate turns a vector as
-    q v q*; getMatrix fills 16 floats column by column for glMultMatrixf; FromEuler takes
-    (pitch, yaw, roll) in degrees.
-    """
-
-    def __init__(self, x, y, z, w):
-        self.x, self.y, self.z, self.w = x, y, z, w
-
-    def __mul__(self, rq):
-        return TutorialQuaternion(
-            self.w * rq.x + self.x * rq.w + self.y * rq.z - self.z * rq.y,
-            self.w * rq.y + self.y * rq.w + self.z * rq.x - self.x * rq.z,
-            self.w * rq.z + self.z * rq.w + self.x * rq.y - self.y * rq.x,
-            self.w * rq.w - self.x * rq.x - self.y * rq.y - self.z * rq.z,
-        )
-
-    def getConjugate(self):  # the tutorial's names, kept
-        return TutorialQuaternion(-self.x, -self.y, -self.z, self.w)
-
-    def rotate(self, vec):
-        result = self * (TutorialQuaternion(vec[0], vec[1], vec[2], 0.0) * self.getConjugate())
-        return [result.x, result.y, result.z]
-
-    def getMatrix(self):
-        x, y, z, w = self.x, self.y, self.z, self.w
-        x2, y2, z2 = x * x, y * y, z * z
-        xy, xz, yz, wx, wy, wz = x * y, x * z, y * z, w * x, w * y, w * z
-        return [
-            1 - 2 * (y2 + z2), 2 * (xy + wz), 2 * (xz - wy), 0.0,
-            2 * (xy - wz), 1 - 2 * (x2 + z2), 2 * (yz + wx), 0.0,
-            2 * (xz + wy), 2 * (yz - wx), 1 - 2 * (x2 + y2), 0.0,
-            0.0, 0.0, 0.0, 1.0,
-        ]  # fmt: skip
-
-    @staticmethod
-    def FromEuler(pitch, yaw, roll):
-        p, y, r = (np.deg2rad(angle) / 2 for angle in (pitch, yaw, roll))
-        sp_, cp, sy, cy, sr, cr = np.sin(p), np.cos(p), np.sin(y), np.cos(y), np.sin(r), np.cos(r)
-        return TutorialQuaternion(
-            sr * cp * cy - cr * sp_ * sy,
-            cr * sp_ * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp_ * cy,
-            cr * cp * cy + sr * sp_ * sy,
-        )
-
-
-def test_the_cpp_tutorial_class_is_scalar_last_with_an_opengl_matrix():
-    def as_list(q):
-        return [q.x, q.y, q.z, q.w]
-
-    box = cv.BlackBox(
-        "C++ tutorial Quaternion",
-        from_array=lambda numbers: TutorialQuaternion(*numbers),
-        to_matrix=TutorialQuaternion.getMatrix,
-        apply=TutorialQuaternion.rotate,
-        compose=operator.mul,
-        from_euler=lambda angles, seq: TutorialQuaternion.FromEuler(*angles),  # one fixed sequence
-        multiply_arrays=lambda p, q: as_list(TutorialQuaternion(*p) * TutorialQuaternion(*q)),
-        construct=TutorialQuaternion,
-    )
-    assert cv.fingerprint(box) == expected(**{
-        "storage": "scalar last", "constructor": "scalar last", "matrix": "flat column-major",
-        "non-unit q": "scales by |q|²", "handedness": cv.NO_DIRECTIONS,  # q v q*, with the conjugate
+def test_the_source_tutorials_class_is_scalar_last_with_its_matrix_listed_row_by_row():
+    # the class as the tutorial prints it: getMatrix lists R row by row (its comment says
+    # column-major, so OpenGL would read Rᵀ), and rotate normalises the vector first
+    assert cv.fingerprint(tutorial_box()) == expected(**{
+        "storage": "scalar last", "constructor": "scalar last", "matrix": "flat row-major",
+        "vector lengths": "normalised", "non-unit q": "scales by |q|²", "handedness": cv.NO_DIRECTIONS,
         "euler units": "degrees",
         "euler xyz": "ignored", "euler XYZ": "ignored",
         "euler angles": "fixed: 'xyz' of (a3, a1, a2)",  # roll about x, then pitch about y, then yaw
