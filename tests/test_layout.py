@@ -88,10 +88,29 @@ def test_each_notebook_imports_the_library_and_its_own_chapter_module_only(folde
         modules, code = chapter_module_of(notebook)
         assert len(modules) == 1, f"{notebook.name} imports {modules}"
         assert modules[0] in CHAPTERS, f"{notebook.name} imports {modules[0]}, which is no chapter"
-        # a chapter imports its own module; a presenter page, that of the chapter with its number
-        own = CHAPTERS[modules[0]]
-        assert (own == notebook.stem) if folder == "notebooks" else own[:2] == notebook.stem[:2], notebook.name
+        # a chapter and its presenter page share one name, and import the chapter's module
+        assert CHAPTERS[modules[0]] == notebook.stem, f"{notebook.name} imports {modules[0]}"
         assert not re.search(r"quatedu\.course\.(kit|demo|exercise)|from quatedu\.course\.", code), notebook.name
+
+
+def test_each_chapter_has_one_name_for_its_notebook_and_presenter_page_and_one_module():
+    """quatedu.course's table names each chapter's notebook, presenter page, module and test file;
+    every one of them exists, and every notebook, page and chapter module is in it."""
+    import quatedu.course
+
+    rows = re.findall(r"^ (\d+) +(\d\d-[\w-]+) +(—|yes) +``(\w+)``$", quatedu.course.__doc__, re.MULTILINE)
+    assert [(module, name) for _, name, _, module in rows] == list(quatedu.course.CHAPTERS.items())
+    for number, name, page, module in rows:
+        assert int(name[:2]) == int(number), name
+        assert (ROOT / "notebooks" / f"{name}.ipynb").is_file(), name
+        assert (ROOT / "demos" / f"{name}.ipynb").is_file() == (page == "yes"), f"demos/{name}.ipynb"
+        assert (PACKAGE / "course" / f"{module}.py").is_file(), module
+        assert (ROOT / "tests" / "course" / f"test_{module}.py").is_file(), f"test_{module}.py"
+    with_pages = {name for _, name, page, _ in rows if page == "yes"}
+    assert {p.stem for p in (ROOT / "notebooks").glob("*.ipynb")} == {name for _, name, _, _ in rows}
+    assert {p.stem for p in (ROOT / "demos").glob("*.ipynb")} == with_pages
+    course = {p.stem for p in (PACKAGE / "course").glob("*.py") if not p.stem.startswith("_")}
+    assert course - COURSE_SHARED == {module for *_, module in rows}
 
 
 def test_the_readme_module_table_and_the_package_docstring_match_the_tree():

@@ -1,28 +1,34 @@
 """The course: one module per chapter, holding that chapter's figures, demos and exercise checkers.
 
-A chapter's notebook imports the library (``import quatedu as qe``) and its own module
-here, nothing else of the course:
+Each chapter has one name, its notebook's stem, and one module. The name is the notebook
+``notebooks/<name>.ipynb`` and the chapter's presenter page ``demos/<name>.ipynb`` (every
+chapter but 0 has one); the module, a Python name, is ``quatedu/course/<module>.py`` and is
+tested by ``tests/course/test_<module>.py``. ``CHAPTERS`` below is this table, and
+tests/test_layout.py checks the tree against it, both ways:
 
-======  ==================================================  ================================
- ch.    notebook                                            module
-======  ==================================================  ================================
- 0      00-start-here                                      ``start_here``
- 1      01-complex-numbers-and-2d-rotation                 ``complex_numbers``
- 2      02-hamiltons-algebra                               ``hamiltons_algebra``
- 3      03-rotating-vectors                                ``rotating_vectors``
- 4      04-the-three-sphere                                ``three_sphere``
- 5      05-euler-angles                                    ``euler_angles``
- 6      06-gimbal-lock                                     ``gimbal_lock``
- 7      07-conventions-fingerprinted                       ``conventions_fingerprinted``
- 8      08-exp-log-and-angular-velocity                    ``exp_log_and_angular_velocity``
- 9      09-interpolation                                   ``interpolation``
- 10     10-rotations-in-practice                           ``rotations_in_practice``
- 11     11-camera                                          ``quaternion_camera``
- 12     12-trackball                                       ``mouse_trackball``
- 13     13-transforms                                      ``eigen_transforms``
- 14     14-dual-quaternions                                ``dual_quaternions``
- 15     15-numerical-drift                                 ``numerical_drift``
-======  ==================================================  ================================
+======  ======================================  =========  ==================================
+ ch.    name                                    presenter  module
+======  ======================================  =========  ==================================
+ 0      00-start-here                           —          ``start_here``
+ 1      01-complex-numbers-and-2d-rotation      yes        ``complex_numbers``
+ 2      02-hamiltons-algebra                    yes        ``hamiltons_algebra``
+ 3      03-rotating-vectors                     yes        ``rotating_vectors``
+ 4      04-the-three-sphere                     yes        ``three_sphere``
+ 5      05-euler-angles                         yes        ``euler_angles``
+ 6      06-gimbal-lock                          yes        ``gimbal_lock``
+ 7      07-conventions-fingerprinted            yes        ``conventions_fingerprinted``
+ 8      08-exp-log-and-angular-velocity         yes        ``exp_log_and_angular_velocity``
+ 9      09-interpolation                        yes        ``interpolation``
+ 10     10-rotations-in-practice                yes        ``rotations_in_practice``
+ 11     11-camera                               yes        ``quaternion_camera``
+ 12     12-trackball                            yes        ``mouse_trackball``
+ 13     13-transforms                           yes        ``eigen_transforms``
+ 14     14-dual-quaternions                     yes        ``dual_quaternions``
+ 15     15-numerical-drift                      yes        ``numerical_drift``
+======  ======================================  =========  ==================================
+
+A chapter's notebook imports the library (``import quatedu as qe``) and its own module
+here, nothing else of the course; its presenter page imports the same module.
 
 What many chapters share lives in four modules the chapters import, never each
 other: ``kit`` (the aircraft, the letter F, 3-D axes, animations, presenter mode),
@@ -32,7 +38,8 @@ other: ``kit`` (the aircraft, the letter F, 3-D axes, animations, presenter mode
 matplotlib and ipywidgets (``pip install -e '.[course]'``); the library does not.
 """
 
-#: Each chapter's module and its notebook (in notebooks/), in the order of the course.
+#: Each chapter's module and its name (its notebook's stem, and its presenter page's), in the
+#: order of the course: the table above.
 CHAPTERS = {
     "start_here": "00-start-here",
     "complex_numbers": "01-complex-numbers-and-2d-rotation",
