@@ -16,7 +16,7 @@ $(INSTALLED): pyproject.toml
 
 # The course's Lab leaves out Lab's busy favicon. Every step of a demo's slider is a message to
 # the kernel, so the tab's icon would flicker between hourglass and logo several times a second,
-# and each swap costs the page time before the new picture shows (README, "Speed").
+# and each swap costs the page time before the new picture shows (benchmarks/README.md).
 LABCONFIG := $(VENV)/etc/jupyter/labconfig/page_config.json
 $(LABCONFIG): $(INSTALLED)
 	$(BIN)/jupyter labextension disable --level=sys_prefix @jupyterlab/application-extension:faviconbusy
