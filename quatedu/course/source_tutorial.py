@@ -23,6 +23,12 @@ class TutorialQuaternion:
     which normalises the vector first; ``FromEuler(pitch, yaw, roll)`` takes degrees; and
     ``getMatrix`` lists 16 numbers in the order the tutorial writes them (its comment calls the
     order column-major, as OpenGL expects).
+
+    >>> quarter_turn_z = TutorialQuaternion(0.0, 0.0, np.sin(np.pi / 4), np.cos(np.pi / 4))
+    >>> np.reshape(quarter_turn_z.getMatrix(), (4, 4))[:3, :3].round(12) + 0.0  # row by row: R itself
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
     """
 
     def __init__(self, x, y, z, w):
