@@ -233,7 +233,10 @@ def translated(language, source):
     for a markdown page, its translated text."""
     table = translations(language, source)
     if source.suffix == ".md":
-        return _translate((ROOT / source).read_text(encoding="utf-8"), source.stem, table)
+        text = _translate((ROOT / source).read_text(encoding="utf-8"), source.stem, table)
+        for folder in SOURCES:  # a page's links to chapters and presenter pages go to the translated ones
+            text = text.replace(f"]({folder}/", f"]({folder}/{FOLDERS[language]}/")
+        return text
     notebook = nbformat.read(ROOT / source, as_version=4)
     for cell in notebook.cells:
         if cell.cell_type == "markdown":
