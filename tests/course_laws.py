@@ -3,6 +3,8 @@
 A checker case is ``(checker, right, about_rotation, wrong, words)``: the right answer,
 whether the exercise is about a rotation (then −q is right too), a common mistake and
 words its message must hold. A demo must draw at its defaults and at its extremes.
+tests/course/test_chapter_laws.py runs these over every chapter (its test file's ``CASES``,
+its module's ``DEMOS``): ``pytest tests/course/test_chapter_laws.py -k gimbal_lock`` for one.
 """
 
 import numpy as np
@@ -212,49 +214,6 @@ def assert_demo_widget(demo):
     widget = demo.widget()
     assert bytes(widget.image.value).startswith(b"\x89PNG")  # the first image is there at once
     assert len(widget.children) == len(demo.controls()) + 3  # controls, the image, a message line, its style
-
-
-def chapter_laws(chapter, cases):
-    """The five tests every chapter's course module passes, for ``chapter`` and its checker ``cases``.
-
-    A chapter's test file binds them to its own names, so each shows under that file:
-    ``(test_checker…, test_demo…, …) = chapter_laws(chapter, CASES)``.
-    """
-    import pytest
-
-    demos = sorted(chapter.DEMOS)
-
-    @pytest.mark.parametrize("case", cases, ids=case_id)
-    def test_checker_accepts_the_right_answer_and_names_the_mistake(case, capsys):
-        assert_checker_laws(case, capsys)
-
-    @pytest.mark.parametrize("name", demos)
-    def test_demo_draws_at_defaults_and_extremes(name):
-        assert_demo_draws(chapter.DEMOS[name])
-
-    # the two pixel comparisons take 1-3 s each on this machine: make test runs them, make check not
-    @pytest.mark.slow
-    @pytest.mark.parametrize("name", demos)
-    def test_demo_redraws_into_its_figure_as_if_afresh(name):
-        assert_demo_redraws_in_place(chapter.DEMOS[name])
-
-    @pytest.mark.slow
-    @pytest.mark.parametrize("name", demos)
-    def test_demo_redraws_only_what_moved_and_looks_the_same(name):
-        assert_show_moves_only_what_it_marks(chapter.DEMOS[name])  # the one demo model, kept
-        assert_demo_blits_like_a_whole_draw(chapter.DEMOS[name])
-
-    @pytest.mark.parametrize("name", demos)
-    def test_demo_builds_a_widget_with_its_controls(name):
-        assert_demo_widget(chapter.DEMOS[name])
-
-    return (
-        test_checker_accepts_the_right_answer_and_names_the_mistake,
-        test_demo_draws_at_defaults_and_extremes,
-        test_demo_redraws_into_its_figure_as_if_afresh,
-        test_demo_redraws_only_what_moved_and_looks_the_same,
-        test_demo_builds_a_widget_with_its_controls,
-    )
 
 
 # --- answers that do not understand -------------------------------------------------------------

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
+from course_laws import SEEDS, assert_each_slip_named, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -19,15 +19,6 @@ CASES = [
     (chapter.check_composed_angle, 90, False, 2000, "add"),
     (chapter.check_turn_matrix, lambda angle: [[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]], False, chapter._turn_matrix_transposed, "transpose"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def test_the_figure_changes_with_the_slider():
@@ -261,5 +252,3 @@ def test_complex_matrix_and_scipy_turns_agree_for_every_seed():
     by_scipy = Rotation.from_euler("z", np.repeat(angles, 1000)[:, None]).apply(flat)
     assert np.abs(by_scipy[:, :2] - by_matrix.reshape(-1, 2)).max() < 1e-12 and np.abs(by_scipy[:, 2]).max() == 0
     assert np.abs(np.abs(by_complex) - np.linalg.norm(points, axis=-1)).max() < 1e-12
-
-

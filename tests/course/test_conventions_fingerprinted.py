@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -461,15 +461,6 @@ def test_a_learners_own_helpers_are_followed_but_not_the_librarys():
     assert calls(my_table, forbidden) == set()
     assert calls(lambda box: my_table(box), forbidden) == set()
     assert calls(lambda box: _table_by_a_helper(box), forbidden) == {"fingerprint"}
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 @pytest.mark.parametrize("answer", ["B", " b ", "b"])

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import RigidTransform, Rotation, Slerp
 
 import quatedu as qe
@@ -26,15 +26,6 @@ CASES = [
     (chapter.check_shift_then_turn, SHIFT_THEN_TURN, True, TURN_THEN_SHIFT, "turns first and then shifts"),
     (chapter.check_shift_of, shift_by_hand, False, lambda r, d: d[1:], "vector part of d itself"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def fixed_blend(a, b, weight):

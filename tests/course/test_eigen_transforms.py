@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import chapter_laws, refusal_laws
+from course_laws import refusal_laws
 
 from quatedu.course import eigen_transforms as chapter
 from quatedu.transforms import AngleAxis, Rotation2D, Scaling, Transform, Translation
@@ -52,15 +52,6 @@ CASES = [
     (chapter.check_undo, lambda scale, angle, move: undo(scale, angle, move), False,
      lambda scale, angle, move: undone_in("T R S")(scale, angle, move), "motion's own order"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def undo(scale, angle, move):  # Exercise 4, right: the last step is undone first, so its undoing stands rightmost

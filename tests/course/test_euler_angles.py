@@ -5,7 +5,7 @@ import warnings
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
+from course_laws import SEEDS, assert_each_slip_named, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -48,15 +48,6 @@ CASES = [
     (chapter.check_extrinsic_partner, extrinsic_partner, False, lambda name: name.lower(), "reverses the order"),
     (chapter.check_tutorial_to_quatedu, tutorial_to_quatedu, False, tutorial_argument_order, "argument order"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 @pytest.mark.parametrize(
@@ -560,5 +551,3 @@ def test_the_explorer_keeps_its_text_inside_the_figure_in_presenter_type():
                     extent = text.get_window_extent()
                     assert box.x0 <= extent.x0 and extent.x1 <= box.x1 and box.y0 <= extent.y0 and extent.y1 <= box.y1, text.get_text()
                 plt.close(figure)
-
-

@@ -5,7 +5,7 @@ import functools
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -55,15 +55,6 @@ CASES = [
     (chapter.check_body_rate_from_two_attitudes, body_rate_by_hand, False,
      lambda q0, q1, dt: qe.to_rotation_vector(qe.multiply(q1, qe.conjugate(q0))) / dt, "world axes"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 # --- answers that do not understand ------------------------------------------------------------
@@ -771,5 +762,3 @@ def test_rotation_vector_by_hand_accepts_other_right_forms(capsys):
     for right in (by_arccos, by_arcsin, wrapped_not_flipped, batch, epsilon_guard):
         assert chapter.check_rotation_vector_by_hand(right) is True, right.__name__
         assert "✅ right: your rotation_vector_1 passes" in capsys.readouterr().out
-
-

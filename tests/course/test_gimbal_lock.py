@@ -5,7 +5,7 @@ import functools
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
+from course_laws import SEEDS, assert_each_slip_named, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -49,15 +49,6 @@ CASES = [
     (chapter.check_local_turn, lambda q, axis, degrees: local_turn(q, axis, degrees), False,
      lambda q, axis, degrees: qe.multiply(qe.from_axis_angle(axis, D(degrees)), q), "roll axis"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 @pytest.mark.parametrize(
@@ -852,5 +843,3 @@ def test_adding_to_each_euler_angle_turns_about_its_own_axis():
         for n, axis in enumerate(axes):
             moved = Rotation.from_euler("ZYX", angles + 10 * np.eye(3)[n], degrees=True)
             assert np.allclose((moved * now.inv()).as_rotvec(), np.radians(10) * np.asarray(axis)), (seed, n)
-
-

@@ -5,7 +5,7 @@ import functools
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
+from course_laws import SEEDS, assert_each_slip_named, refusal_laws
 
 import quatedu as qe
 from quatedu.course import hamiltons_algebra as chapter
@@ -41,15 +41,6 @@ CASES = [
     (chapter.check_inverse_by_hand, lambda q: _inverse_by_hand(q), False, lambda q: np.array([q[0], -q[1], -q[2], -q[3]]), "conjugate"),
     (chapter.check_norm_of_1234, np.sqrt(30), False, 30, "squared norm"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def test_product_highlights_the_table_cell_and_reports_typos():
@@ -347,5 +338,3 @@ def test_the_norm_is_multiplicative_for_every_seed():
     """|pq| = |p||q| (Euler's four-square identity) on arbitrary, not only unit, quaternions."""
     p, q = np.random.default_rng(0).normal(size=(2, len(SEEDS) * 100, 4)) * 3
     assert np.allclose(qe.norm(qe.multiply(p, q)), qe.norm(p) * qe.norm(q), rtol=1e-12)
-
-

@@ -4,7 +4,7 @@ import functools
 
 import numpy as np
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 
 import quatedu as qe
@@ -243,15 +243,6 @@ CASES = [
     (chapter.check_short_way_midpoint, midpoint_by_hand, False, midpoint_the_long_way, "long way"),
     (chapter.check_nlerp_midpoint_speed_ratio, 2 * np.sqrt(3) / np.pi, False, 1.0, "slerp's ratio"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def test_slerp_checker_accepts_a_correct_slerp_and_names_the_usual_mistakes(capsys):

@@ -4,7 +4,7 @@ import functools
 
 import numpy as np
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -43,15 +43,6 @@ CASES = [
     (chapter.check_bell_height, bell_height_by_hand, False, lambda d, r: np.sqrt(r * r - d * d), "hyperbola"),
     (chapter.check_wandering_drag_angle, wandering_angle_by_hand, False, lambda path: wandering_angle_by_hand(path) / 2, "twice the arc"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def _library_sphere_point(point, c, r):  # the call the debug exercise asks the learner to write

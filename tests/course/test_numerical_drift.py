@@ -6,7 +6,7 @@ import sys
 import numpy as np
 import scipy.linalg
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -52,15 +52,6 @@ CASES = [
     (chapter.check_nearest_rotation, nearest_solution, False, drift.gram_schmidt, "Gram–Schmidt"),
     (chapter.check_shepperd, shepperd_solution, False, chapter._naive_from_matrix, "naive trace formula"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def test_drift_derivation_accepts_any_form_of_n_delta_over_2_and_names_the_slips(capsys):
@@ -386,5 +377,3 @@ def test_the_shepperd_exercise_s_hand_case_is_the_chapter_s_and_every_case_needs
         assert min(np.abs(scipy_q - qe.from_matrix(matrix)).max(), np.abs(scipy_q + qe.from_matrix(matrix)).max()) < 1e-12, description
     near = chapter._shepperd_cases()[3][1][0]
     assert np.abs(np.abs(chapter._naive_from_matrix(near)) - np.abs(qe.from_matrix(near))).max() > 1e-6  # naive fails the check at 179.9999° too
-
-

@@ -2,7 +2,7 @@
 
 import numpy as np
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import RigidTransform, Rotation
 
 import quatedu as qe
@@ -125,15 +125,6 @@ CASES = [
     (chapter.check_forward_formula, lambda w, x, y, z: forward_by_the_sandwich(w, x, y, z), False,
      lambda w, x, y, z: [-e for e in forward_by_the_sandwich(w, x, y, z)], "camera's back"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def _hurried_view_matrix(orientation, eye):

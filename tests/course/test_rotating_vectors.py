@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, assert_each_slip_named, chapter_laws, refusal_laws
+from course_laws import SEEDS, assert_each_slip_named, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -61,15 +61,6 @@ CASES = [
     (chapter.check_quarter_turn_prediction, "c", False, "a", "clockwise"),
     (chapter.check_matrix_of_two_turns, matrix_of_two_turns, False, matrix_of_two_turns_other_order, "other order"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def test_rotation_with_a_zero_axis_still_draws():
@@ -509,5 +500,3 @@ NOT_UNDERSTANDING = {
     test_every_checker_lists_the_answers_that_do_not_understand,
     test_checker_refuses_an_answer_that_does_not_understand,
 ) = refusal_laws(chapter, NOT_UNDERSTANDING)
-
-

@@ -6,7 +6,7 @@ from functools import cache
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy import integrate, stats
 from scipy.spatial.transform import Rotation
 
@@ -56,15 +56,6 @@ CASES = [
     (chapter.check_average, _repaired_average, False, chapter.buggy_average, "flipped sign"),
     (chapter.check_shortest_arc_by_hand, shortest_arc_by_hand, False, lambda u, v: shortest_arc_by_hand(v, u), "u × v"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def _repaired_where_they_cancel_only(qs):

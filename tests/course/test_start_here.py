@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -21,15 +21,6 @@ CASES = [
      lambda first, second: qe.multiply(first, second), "right-hand factor acts first"),
     (chapter.check_turn_in_degrees, lambda axis, degrees: qe.from_axis_angle(axis, D(degrees)), False, lambda axis, degrees: qe.from_axis_angle(axis, degrees), "as radians"),
 ]
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 def test_each_slip_of_exercise_2_written_by_a_learner_is_named_with_either_sign(capsys):
@@ -327,5 +318,3 @@ def test_the_from_axis_repair_may_use_numpys_exp(capsys):
         return np.r_[half.real, half.imag * n]
 
     assert chapter.check_from_axis_repair(from_axis) is True, capsys.readouterr().out
-
-

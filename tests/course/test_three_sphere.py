@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
-from course_laws import SEEDS, chapter_laws, refusal_laws
+from course_laws import SEEDS, refusal_laws
 from scipy.spatial.transform import Rotation
 
 import quatedu as qe
@@ -40,15 +40,6 @@ def the_inverse():
 
 
 CASES.append((chapter.check_inverse_projection, lambda x, y, z: _inverse_of(x, y, z), False, lambda x, y, z: _inverse_of(x, y, z)[:1] + [c / 2 for c in _inverse_of(x, y, z)[1:]], "factor 2"))
-
-
-(
-    test_checker_accepts_the_right_answer_and_names_the_mistake,
-    test_demo_draws_at_defaults_and_extremes,
-    test_demo_redraws_into_its_figure_as_if_afresh,
-    test_demo_redraws_only_what_moved_and_looks_the_same,
-    test_demo_builds_a_widget_with_its_controls,
-) = chapter_laws(chapter, CASES)
 
 
 # --- the answers that do not understand, each refused with a message that teaches ------------
@@ -669,5 +660,3 @@ def test_the_lift_from_one_is_the_debug_exercises_answer_for_many_paths_at_once(
         assert np.allclose(chapter.lift_from_one(-quaternions)[0], IDENTITY)
     batch = np.stack([cases[1], -cases[1]])
     assert np.allclose(chapter.lift_from_one(batch), chapter.lift_from_one(cases[1]))
-
-
