@@ -261,7 +261,6 @@ def test_a_demo_without_a_picture_is_drawn_whole_each_time():
 
 def test_a_picture_that_marks_nothing_is_drawn_whole_each_time():
     """An older picture, whose show draws anew what it drew last time: shown right, if slower."""
-    from quatedu.course.demo import remove_all
 
     def picture(figure=None):
         fig, ax = panels(figure, (3, 2), None)
@@ -269,8 +268,9 @@ def test_a_picture_that_marks_nothing_is_drawn_whole_each_time():
         drawn = []
 
         def show(angle):
-            remove_all(drawn)
-            drawn.extend(ax.plot([0, 1], [0, angle], color="k"))
+            for artist in drawn:
+                artist.remove()
+            drawn[:] = ax.plot([0, 1], [0, angle], color="k")
             ax.set_title(f"{angle:.1f}")
             return fig
 

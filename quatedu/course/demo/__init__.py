@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import ipywidgets
 
 from .blit import Blitter
-from .figures import DEMO_DPI, new_figure, panels, remove_all
+from .figures import DEMO_DPI, new_figure, panels
 from .garbage import keep_full_collections_short
 from .latest_only import LatestOnly
 from .live_figure import PICTURE_WAIT, LiveFigure
@@ -43,7 +43,7 @@ from .moves import MOVING, moves
 from .png import png_of_canvas
 
 __all__ = ["DEMO_DPI", "MOVING", "PICTURE_WAIT", "Blitter", "Demo", "LatestOnly", "LiveFigure",
-           "keep_full_collections_short", "moves", "new_figure", "panels", "png_of_canvas", "remove_all", "slider"]
+           "keep_full_collections_short", "moves", "new_figure", "panels", "png_of_canvas", "slider"]
 
 
 @dataclass(frozen=True)

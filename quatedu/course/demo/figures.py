@@ -40,12 +40,3 @@ def _default_spacing():
 
     return {name: matplotlib.rcParams[f"figure.subplot.{name}"]
             for name in ("left", "right", "bottom", "top", "wspace", "hspace")}
-
-
-def remove_all(artists):
-    """Take a list of artists off their axes and empty the list: what a drawing drew the last
-    time, before it draws again. (A picture's ``show`` does not need it: it moves what it marked.)"""
-    for artist in artists:
-        artist.remove()
-    artists.clear()
-
