@@ -31,25 +31,37 @@ def draw_product(p_text, q_text, figure=None):
 
 def product_picture(figure=None):
     """``draw_product``'s Hamilton table and its title, drawn once; returns ``show(p_text, q_text)``,
-    which colours the product's cell, writes the products (or what could not be read) and returns the figure."""
+    which colours the product's cell, writes the products (or what could not be read) and returns the figure.
+
+    The gold cell is the same table laid over the first, with every cell hidden but the product's:
+    a step draws that one cell and the products, not the sixteen cells' text again.
+    """
     fig, (table_ax, text_ax) = panels(figure, (10, 4), None, None, width_ratios=(1.2, 1))
     units = np.eye(4)
     table_ax.set_axis_off()
     cells = [[str(Quaternion.from_array(algebra.multiply(a, b))) for b in units] for a in units]
-    table = moves(table_ax.table(
-        cellText=cells, rowLabels=[f"   {name}   " for name in UNIT_NAMES],  # (spaces: room about the labels,
-        colLabels=UNIT_NAMES, loc="center", cellLoc="center", rowLoc="center",  # whose cells fit their text)
-    ))
-    table.scale(1, 2)
+
+    def hamilton_table():
+        table = table_ax.table(
+            cellText=cells, rowLabels=[f"   {name}   " for name in UNIT_NAMES],  # (spaces: room about the labels,
+            colLabels=UNIT_NAMES, loc="center", cellLoc="center", rowLoc="center",  # whose cells fit their text)
+        )
+        table.scale(1, 2)
+        return table
+
+    hamilton_table()  # every cell white
+    gold = moves(hamilton_table())  # the same cells over them: only the product's shows, in gold
+    for cell in gold.get_celld().values():
+        cell.set_facecolor("gold")
+        cell.set_visible(False)
     table_ax.set_title("row × column; gold: the cell of p q, sign aside")
     text_ax.set_axis_off()
     products = moves(text_ax.text(0, 0.9, "", va="top", family="monospace"))
     error = moves(text_ax.text(0, 0.5, "", wrap=True, color="tab:red"))
 
     def show(p_text, q_text):
-        for row in range(4):
-            for column in range(4):
-                table[row + 1, column].set_facecolor("white")
+        for cell in gold.get_celld().values():
+            cell.set_visible(False)
         try:
             p, q = Quaternion.parse(p_text), Quaternion.parse(q_text)
         except ValueError as reason:
@@ -59,7 +71,7 @@ def product_picture(figure=None):
         error.set_text("")
         row, column = _unit_index(p), _unit_index(q)
         if row is not None and column is not None:
-            table[row + 1, column].set_facecolor("gold")
+            gold[row + 1, column].set_visible(True)
         products.set_text("\n".join([
             f"p = {p}",
             f"q = {q}",

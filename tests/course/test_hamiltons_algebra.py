@@ -45,9 +45,10 @@ CASES = [
 
 def test_product_highlights_the_table_cell_and_reports_typos():
     figure = chapter.draw_product("i", "j")
-    table = figure.axes[0].tables[0]
-    assert table[2, 2].get_facecolor()[:3] != (1.0, 1.0, 1.0)  # row i (2nd data row), column j
-    assert "k" in table[2, 2].get_text().get_text()
+    table, gold = figure.axes[0].tables  # the table, and the same cells laid over it showing the gold one
+    shown = [key for key, cell in gold.get_celld().items() if cell.get_visible()]
+    assert shown == [(2, 2)] and gold[2, 2].get_facecolor()[:3] != (1.0, 1.0, 1.0)  # row i (2nd data row), column j
+    assert "k" in table[2, 2].get_text().get_text() == gold[2, 2].get_text().get_text()
     figure = chapter.draw_product("i", "jx")
     assert any("could not read" in t.get_text() for t in figure.axes[1].texts)
 
