@@ -9,7 +9,7 @@ dependencies:
   - numpy>=1.24
   - sympy>=1.12
   # the course
-  - matplotlib>=3.7,<3.11  # 3.7: the oldest the tests ran on; <3.11: its slower text (see pyproject.toml)
+  - matplotlib>=3.10,<3.11  # 3.10: the oldest the tests ran on; <3.11: its slower text (see pyproject.toml)
   - ipywidgets>=8
   - ipympl>=0.9
   - scipy>=1.14
