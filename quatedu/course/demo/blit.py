@@ -79,7 +79,7 @@ class Blitter:
             if depths and getattr(axes, "computed_zorder", False):
                 places = sorted(artist.get_zorder() for artist in depths)
                 for artist, zorder in zip(sorted(depths, key=depths.get, reverse=True), places):
-                    artist.zorder = zorder  # (as Axes3D.draw sets it)
+                    artist.set_zorder(zorder)  # (as Axes3D.draw orders them)
                 artists = sorted(artists, key=lambda artist: artist.get_zorder())
             for artist in artists:
                 self.figure.draw_artist(artist)
